@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "aero/leishman_beddoes.hpp"
 #include "aero/quasi_steady.hpp"
 #include "analysis/case_schema.hpp"
 #include "core/error.hpp"
@@ -43,14 +44,11 @@ SolverOptions solver_options_from_json(const json& j) {
   return o;
 }
 
-AeroModel aero_model_from_json(const json& aero, const std::string& file) {
+AeroModel aero_model_from_json(const json& aero) {
   const std::string model = aero["model"];
-  if (model == "leishman_beddoes") {
-    throw InputError(file, "/aero/model",
-                     "\"leishman_beddoes\" is available in the section driver (bladesail aero) but "
-                     "not yet in the transient; use \"quasi_steady\"");
-  }
-  return model == "none" ? AeroModel::kNone : AeroModel::kQuasiSteady;
+  return model == "none"               ? AeroModel::kNone
+         : model == "leishman_beddoes" ? AeroModel::kLeishmanBeddoes
+                                       : AeroModel::kQuasiSteady;
 }
 
 environment::Turning turning_of(const rotor::Rotor& r) {
@@ -88,7 +86,7 @@ Case case_from_json(const json& doc, const std::filesystem::path& base_dir,
   c.operation =
       operation::operation_from_case(doc, base_dir, rotor.hub.rotor_speed_rad_per_s, file.string());
   c.atmosphere = environment::atmosphere_from_json(doc["atmosphere"]);
-  c.aero = aero_model_from_json(doc["aero"], file.string());
+  c.aero = aero_model_from_json(doc["aero"]);
   c.airfoil = std::make_shared<const aero::Airfoil>(aero::load_airfoil(rotor.blade.airfoil));
   c.initial = initial_condition_from_json(doc, c.operation.type);
   return c;
@@ -190,7 +188,8 @@ dynamics::MotionState periodic_state(const dynamics::BladeCase& bc, const Solver
                                bc.quasi_steady,
                                bc.density_kg_per_m3,
                                bc.gravity_m_per_s2,
-                               bc.azimuth_offset_rad};
+                               bc.azimuth_offset_rad,
+                               bc.unsteady};
   dynamics::FeBladeSystem fe(sc);
   const auto omega = [&](double) { return fraction * omega0; };
   for (int rev = 1; rev <= static_cast<int>(max_revolutions); ++rev) {
@@ -241,17 +240,31 @@ std::unique_ptr<dynamics::BladeSystem> make_system(const dynamics::BladeCase& bc
       bc, *basis, options.space == SolutionSpace::kModalSwapping);
 }
 
+/// The section models of a case, shared read-only by its blades.
+struct SectionModels {
+  std::unique_ptr<aero::QuasiSteadyModel> quasi_steady;
+  std::unique_ptr<aero::LeishmanBeddoesModel> unsteady;
+  SectionModels(const Case& c) {
+    if (c.aero == AeroModel::kQuasiSteady) {
+      quasi_steady = std::make_unique<aero::QuasiSteadyModel>(c.airfoil);
+    } else if (c.aero == AeroModel::kLeishmanBeddoes) {
+      unsteady = std::make_unique<aero::LeishmanBeddoesModel>(c.airfoil);
+    }
+  }
+};
+
 BladeRun run_blade(const rotor::Rotor& rotor, const Case& c, const SolverOptions& options,
-                   const structure::BladeModel& model, const aero::QuasiSteadyModel* qs,
+                   const structure::BladeModel& model, const SectionModels& sections,
                    const dynamics::ModalBasis* basis, int blade) {
   const dynamics::BladeCase bc{rotor,
                                model,
                                *c.environment,
                                c.operation,
-                               qs,
+                               sections.quasi_steady.get(),
                                c.atmosphere.density_kg_per_m3,
                                c.atmosphere.gravity_m_per_s2,
-                               2.0 * units::kPi * blade / rotor.hub.blades};
+                               2.0 * units::kPi * blade / rotor.hub.blades,
+                               sections.unsteady.get()};
   BladeRun run;
   dynamics::MotionState s = initial_state(bc, c, options);
   const std::unique_ptr<dynamics::BladeSystem> owned = make_system(bc, options, basis);
@@ -328,8 +341,7 @@ Result simulate(const rotor::Rotor& rotor, const Case& c, const SolverOptions& o
   structure::StructureOptions so;
   so.collective_rad = c.operation.controls.at(0.0, 0.0).collective_rad;
   const structure::BladeModel model(rotor, so);
-  std::unique_ptr<aero::QuasiSteadyModel> qs;
-  if (c.aero != AeroModel::kNone) qs = std::make_unique<aero::QuasiSteadyModel>(c.airfoil);
+  const SectionModels sections(c);
   std::optional<dynamics::ModalBasis> basis;
   if (options.space != SolutionSpace::kFull) {
     basis = dynamics::build_modal_basis(
@@ -342,7 +354,7 @@ Result simulate(const rotor::Rotor& rotor, const Case& c, const SolverOptions& o
 #pragma omp parallel for num_threads(options.threads) schedule(static, 1)
   for (int b = 0; b < blades; ++b) {
     runs[static_cast<std::size_t>(b)] =
-        run_blade(rotor, c, options, model, qs.get(), basis ? &*basis : nullptr, b);
+        run_blade(rotor, c, options, model, sections, basis ? &*basis : nullptr, b);
   }
   Result r;
   for (int b = 0; b < blades; ++b) {

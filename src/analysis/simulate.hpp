@@ -76,8 +76,8 @@ SolverOptions solver_options_from_json(const nlohmann::json& solver);
 /// for an engagement, periodic otherwise).
 InitialCondition initial_condition_from_json(const nlohmann::json& doc,
                                              operation::OperationType type);
-/// The "aero" block; throws InputError for a model the transient lacks.
-AeroModel aero_model_from_json(const nlohmann::json& aero, const std::string& file);
+/// The "aero" block of a completed document.
+AeroModel aero_model_from_json(const nlohmann::json& aero);
 /// The environment module's turning direction for a rotor.
 environment::Turning turning_of(const rotor::Rotor& rotor);
 

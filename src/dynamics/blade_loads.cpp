@@ -1,5 +1,6 @@
 #include "dynamics/blade_loads.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/units.hpp"
@@ -65,6 +66,23 @@ BladeLoads::BladeLoads(const BladeCase& c, std::vector<AeroStation> stations) : 
     st.geometry.elastic_axis_over_c = 0.25 + s.aero_offset_m / s.chord_m;
     stations_.push_back(st);
   }
+  if (c.unsteady != nullptr) {
+    committed_.resize(stations_.size());
+    // Every state relaxes at (2V/c)·(a rate in semichords): the indicial b's
+    // (scaled by β² ≤ 1), 1/T_p, 1/T_f and 1/T_v (halved time constants in
+    // stall) and the vortex clock (1). Their largest bounds the fastest state.
+    const aero::LbConstants& lb = c.unsteady->airfoil().lb();
+    max_decay_per_speed_ = std::max(
+        {lb.b1, lb.b2, lb.b1_inc, lb.b2_inc, 1.0 / lb.t_p, 2.0 / lb.t_f, 2.0 / lb.t_v, 1.0});
+  }
+}
+
+void BladeLoads::fill_motion(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  motion_.resize(stations_.size());
+  for (std::size_t i = 0; i < stations_.size(); ++i) {
+    motion_[i] = {case_.model.displacement_at(q, stations_[i].r_m),
+                  case_.model.displacement_at(v, stations_[i].r_m)};
+  }
 }
 
 void BladeLoads::add(const Instant& at, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
@@ -74,12 +92,8 @@ void BladeLoads::add(const Instant& at, const Eigen::VectorXd& q, const Eigen::V
   f += (omega * omega) * model.centrifugal_load_per_omega2() +
        at.omega_dot_rad_per_s2 * model.omega_dot_load() + model.gravity_load(at.gravity_blade);
   torque_ = 0.0;
-  if (case_.quasi_steady == nullptr) return;
-  motion_.resize(stations_.size());
-  for (std::size_t i = 0; i < stations_.size(); ++i) {
-    motion_[i] = {model.displacement_at(q, stations_[i].r_m),
-                  model.displacement_at(v, stations_[i].r_m)};
-  }
+  if (!case_.has_aero()) return;
+  fill_motion(q, v);
   torque_ = aero_loads(at, motion_, station_loads_);
   for (auto& l : section_loads_) l = structure::SectionLoad{};
   for (std::size_t i = 0; i < stations_.size(); ++i) {
@@ -90,42 +104,118 @@ void BladeLoads::add(const Instant& at, const Eigen::VectorXd& q, const Eigen::V
   model.add_section_loads(section_loads_, f);
 }
 
+BladeLoads::Frame BladeLoads::frame(const Instant& at) const {
+  const double cos_psi = std::cos(at.psi_rad), sin_psi = std::sin(at.psi_rad);
+  const auto& c = at.controls;
+  return {cos_psi, sin_psi,
+          c.collective_rad + c.cyclic_cos_rad * cos_psi + c.cyclic_sin_rad * sin_psi,
+          at.omega_rad_per_s * (-c.cyclic_cos_rad * sin_psi + c.cyclic_sin_rad * cos_psi)};
+}
+
+aero::SectionKinematics BladeLoads::kinematics(const Instant& at, const Frame& fr,
+                                               const Station& st, const StationMotion& m) const {
+  const structure::SectionDisplacement& d = m.d;
+  const structure::SectionDisplacement& dd = m.dd;
+  const double omega = at.omega_rad_per_s;
+  // Blade axes → hub axes at azimuth ψ (rotation about z), and back for the air.
+  const Eigen::Vector3d p_h(fr.cos_psi * st.r_m - fr.sin_psi * d.v_m,
+                            fr.sin_psi * st.r_m + fr.cos_psi * d.v_m, d.w_m);
+  const Eigen::Vector3d air_h = case_.environment.air_velocity(at.snapshot, p_h);
+  const Eigen::Vector3d air(fr.cos_psi * air_h.x() + fr.sin_psi * air_h.y(),
+                            -fr.sin_psi * air_h.x() + fr.cos_psi * air_h.y(), air_h.z());
+  // Relative air velocity: minus the section's own velocity Ω ẑ × p + ṗ.
+  const Eigen::Vector3d u(air.x() + omega * d.v_m, air.y() - omega * st.r_m - dd.v_m,
+                          air.z() - dd.w_m);
+  aero::SectionKinematics k;
+  k.density_kg_per_m3 = case_.density_kg_per_m3;
+  k.u_t_mps = d.dv * u.x() - u.y();
+  k.u_p_mps = d.dw * u.x() - u.z();
+  k.u_r_mps = u.x();
+  k.theta_rad = fr.pitch0 + st.twist_rad + d.phi_rad;
+  k.theta_dot_rad_per_s = fr.pitch_rate + dd.phi_rad;
+  k.spoiler_fraction = st.spoiler ? at.controls.spoiler_fraction : 0.0;
+  return k;
+}
+
+BladeLoads::LbState BladeLoads::states_at(const Committed& c, const aero::SectionKinematics& k,
+                                          double tau, const aero::SectionGeometry& g) const {
+  if (!(tau > 0.0)) return c.x;
+  const aero::LeishmanBeddoesModel& lb = *case_.unsteady;
+  // Kinematics linear from (t_n, c.k) to (t_n + τ, k); their rates are constant.
+  aero::SectionKinematics k0 = c.k, rate = k;
+  rate.u_t_dot_mps2 = (k.u_t_mps - k0.u_t_mps) / tau;
+  rate.u_p_dot_mps2 = (k.u_p_mps - k0.u_p_mps) / tau;
+  rate.theta_ddot_rad_per_s2 = (k.theta_dot_rad_per_s - k0.theta_dot_rad_per_s) / tau;
+  auto at = [&](double s) {
+    aero::SectionKinematics m = k0;
+    m.u_t_mps += s * (k.u_t_mps - k0.u_t_mps);
+    m.u_p_mps += s * (k.u_p_mps - k0.u_p_mps);
+    m.u_r_mps += s * (k.u_r_mps - k0.u_r_mps);
+    m.theta_rad += s * (k.theta_rad - k0.theta_rad);
+    m.theta_dot_rad_per_s += s * (k.theta_dot_rad_per_s - k0.theta_dot_rad_per_s);
+    m.spoiler_fraction += s * (k.spoiler_fraction - k0.spoiler_fraction);
+    m.u_t_dot_mps2 = rate.u_t_dot_mps2;
+    m.u_p_dot_mps2 = rate.u_p_dot_mps2;
+    m.theta_ddot_rad_per_s2 = rate.theta_ddot_rad_per_s2;
+    return m;
+  };
+  const double speed = std::max({std::hypot(k0.u_t_mps, k0.u_p_mps),
+                                 std::hypot(k.u_t_mps, k.u_p_mps), lb.options().min_speed_mps});
+  const double lambda = 2.0 * speed / g.chord_m * max_decay_per_speed_;
+  const int n = std::max(1, static_cast<int>(std::ceil(lambda * tau)));
+  const double h = tau / n;
+  LbState x = c.x;
+  for (int i = 0; i < n; ++i) {
+    const LbState d0 = lb.derivatives(x, at(static_cast<double>(i) / n), g);
+    const LbState d1 = lb.derivatives(x + h * d0, at(static_cast<double>(i + 1) / n), g);
+    x += 0.5 * h * (d0 + d1);
+  }
+  return x;
+}
+
 double BladeLoads::aero_loads(const Instant& at, const std::vector<StationMotion>& motion,
                               std::vector<structure::SectionLoad>& loads) const {
   loads.resize(stations_.size());
-  const double omega = at.omega_rad_per_s;
-  const double cos_psi = std::cos(at.psi_rad), sin_psi = std::sin(at.psi_rad);
-  const double pitch0 = at.controls.collective_rad + at.controls.cyclic_cos_rad * cos_psi +
-                        at.controls.cyclic_sin_rad * sin_psi;
-  const double pitch_rate =
-      omega * (-at.controls.cyclic_cos_rad * sin_psi + at.controls.cyclic_sin_rad * cos_psi);
-  aero::SectionKinematics k;
-  k.density_kg_per_m3 = case_.density_kg_per_m3;
+  const Frame fr = frame(at);
+  const double tau = at.t_s - committed_t_s_;
   double torque = 0.0;
   for (std::size_t i = 0; i < stations_.size(); ++i) {
     const Station& st = stations_[i];
-    const structure::SectionDisplacement& d = motion[i].d;
-    const structure::SectionDisplacement& dd = motion[i].dd;
-    // Blade axes → hub axes at azimuth ψ (rotation about z), and back for the air.
-    const Eigen::Vector3d p_h(cos_psi * st.r_m - sin_psi * d.v_m,
-                              sin_psi * st.r_m + cos_psi * d.v_m, d.w_m);
-    const Eigen::Vector3d air_h = case_.environment.air_velocity(at.snapshot, p_h);
-    const Eigen::Vector3d air(cos_psi * air_h.x() + sin_psi * air_h.y(),
-                              -sin_psi * air_h.x() + cos_psi * air_h.y(), air_h.z());
-    // Relative air velocity: minus the section's own velocity Ω ẑ × p + ṗ.
-    const Eigen::Vector3d u(air.x() + omega * d.v_m, air.y() - omega * st.r_m - dd.v_m,
-                            air.z() - dd.w_m);
-    k.u_t_mps = d.dv * u.x() - u.y();
-    k.u_p_mps = d.dw * u.x() - u.z();
-    k.u_r_mps = u.x();
-    k.theta_rad = pitch0 + st.twist_rad + d.phi_rad;
-    k.theta_dot_rad_per_s = pitch_rate + dd.phi_rad;
-    k.spoiler_fraction = st.spoiler ? at.controls.spoiler_fraction : 0.0;
-    const aero::SectionLoads l = case_.quasi_steady->loads({}, k, st.geometry);
+    const aero::SectionKinematics k = kinematics(at, fr, st, motion[i]);
+    const aero::SectionLoads l =
+        case_.unsteady != nullptr
+            ? case_.unsteady->loads(has_committed_ ? states_at(committed_[i], k, tau, st.geometry)
+                                                   : case_.unsteady->initial_state(k, st.geometry),
+                                    k, st.geometry)
+            : case_.quasi_steady->loads({}, k, st.geometry);
     loads[i] = {l.up_N_per_m, l.lead_N_per_m, l.moment_N_m_per_m};
     torque -= st.r_m * l.lead_N_per_m * st.weight_m;
   }
   return torque;
+}
+
+void BladeLoads::accept_states(const Instant& at, const std::vector<StationMotion>& motion) {
+  if (case_.unsteady == nullptr) return;
+  const Frame fr = frame(at);
+  const double tau = at.t_s - committed_t_s_;
+  const bool restart = !has_committed_ || tau < 0.0;
+  for (std::size_t i = 0; i < stations_.size(); ++i) {
+    const Station& st = stations_[i];
+    const aero::SectionKinematics k = kinematics(at, fr, st, motion[i]);
+    Committed& c = committed_[i];
+    c.x =
+        restart ? case_.unsteady->initial_state(k, st.geometry) : states_at(c, k, tau, st.geometry);
+    c.k = k;
+  }
+  committed_t_s_ = at.t_s;
+  has_committed_ = true;
+}
+
+void BladeLoads::accept_states(const Instant& at, const Eigen::VectorXd& q,
+                               const Eigen::VectorXd& v) {
+  if (case_.unsteady == nullptr) return;
+  fill_motion(q, v);
+  accept_states(at, motion_);
 }
 
 }  // namespace bladesail::dynamics

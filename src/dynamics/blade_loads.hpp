@@ -16,6 +16,15 @@
 // loads act only outboard of the root cutout. The plunge/pitch accelerations
 // of the apparent-mass terms are not fed back (their added mass is ≈ 2 % of
 // the blade's); pitch rate is.
+//
+// Unsteady (Leishman–Beddoes) sections carry states. They are committed at
+// the start of each step (accept_states, time t_n) and, for a force evaluation
+// at t in the step, integrated from t_n to t with the kinematics linear in
+// between (their rates (k(t) − k_n)/(t − t_n), which carry the section
+// accelerations) by Heun's rule in sub-steps short enough for the fastest
+// state (λ h ≤ 1). A force evaluation therefore sees the states consistent
+// with the motion it is given, so the coupling is implicit within each step
+// and second order in h, whatever the structural scheme.
 #pragma once
 
 #include <memory>
@@ -23,6 +32,7 @@
 
 #include <Eigen/Core>
 
+#include "aero/leishman_beddoes.hpp"
 #include "aero/quasi_steady.hpp"
 #include "environment/ship_environment.hpp"
 #include "operation/operation_loader.hpp"
@@ -41,6 +51,10 @@ struct BladeCase {
   double density_kg_per_m3 = 1.225;
   double gravity_m_per_s2 = 9.80665;
   double azimuth_offset_rad = 0.0;  ///< Blade k of N: 2πk/N.
+  /// Non-null: Leishman–Beddoes sections replace the quasi-steady ones.
+  const aero::LeishmanBeddoesModel* unsteady = nullptr;
+
+  bool has_aero() const { return quasi_steady != nullptr || unsteady != nullptr; }
 };
 
 /// The quantities that depend on time only.
@@ -100,6 +114,14 @@ class BladeLoads {
   double aero_loads(const Instant& at, const std::vector<StationMotion>& motion,
                     std::vector<structure::SectionLoad>& loads) const;
 
+  /// Unsteady sections: commits the states at `at` from the stations' motion
+  /// there (the start of the next step). The first call, or one earlier than
+  /// the last, sets them in equilibrium with the motion; a later one advances
+  /// them as a force evaluation would. No-op for quasi-steady sections.
+  void accept_states(const Instant& at, const std::vector<StationMotion>& motion);
+  /// The same from the physical displacement and velocity (FE dof space).
+  void accept_states(const Instant& at, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+
  private:
   struct Station {
     int gauss = 0;  ///< Index into BladeModel::gauss_points().
@@ -108,8 +130,30 @@ class BladeLoads {
     bool spoiler = false;  ///< Inside the blade's spoiler band.
     aero::SectionGeometry geometry;
   };
+  using LbState = aero::LeishmanBeddoesModel::State;
+  /// The committed unsteady states of one station and the kinematics they belong to.
+  struct Committed {
+    LbState x = LbState::Zero();
+    aero::SectionKinematics k;
+  };
+  /// Per-instant quantities shared by every station.
+  struct Frame {
+    double cos_psi, sin_psi, pitch0, pitch_rate;
+  };
+  Frame frame(const Instant& at) const;
+  aero::SectionKinematics kinematics(const Instant& at, const Frame& fr, const Station& st,
+                                     const StationMotion& m) const;
+  /// States at time t from the committed ones, for kinematics k at t.
+  LbState states_at(const Committed& c, const aero::SectionKinematics& k, double tau_s,
+                    const aero::SectionGeometry& g) const;
+  void fill_motion(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+
   const BladeCase& case_;
   std::vector<Station> stations_;
+  std::vector<Committed> committed_;  // Unsteady sections: one per station.
+  double committed_t_s_ = 0.0;
+  bool has_committed_ = false;
+  double max_decay_per_speed_ = 0.0;  // Bound of the fastest state's rate per (2V/c).
   std::vector<structure::SectionLoad> section_loads_;  // One per Gauss point.
   std::vector<structure::SectionLoad> station_loads_;  // One per station.
   std::vector<StationMotion> motion_;

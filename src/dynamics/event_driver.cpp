@@ -66,6 +66,7 @@ DriverOutcome integrate(EventModel& model, MotionState& s, double t_end,
   DriverOutcome out;
   Stepper stepper(options);
   model.begin_step(s);
+  model.accept(s);
   stepper.initialize(model, s);
   observe(s);
   std::vector<double> g0, g1;
@@ -78,6 +79,7 @@ DriverOutcome integrate(EventModel& model, MotionState& s, double t_end,
   };
   while (s.t < t_end - 1e-12) {
     if (model.begin_step(s)) stepper.initialize(model, s);
+    model.accept(s);
     const double omega = std::max(rotor_speed(s.t), 0.0);
     double h = std::min(options.max_time_step_s, t_end - s.t);
     if (omega > 0.0) h = std::min(h, options.azimuth_step_rad / omega);

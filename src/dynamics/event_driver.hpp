@@ -33,6 +33,10 @@ class EventModel : public SecondOrderSystem {
   /// Discrete changes scheduled in time (stops retracting with rotor speed),
   /// applied at the start of each step. Returns true if anything changed.
   virtual bool begin_step(MotionState& s) = 0;
+  /// `s` is where the next step starts (after any event or scheduled change):
+  /// the model commits whatever internal state it integrates alongside
+  /// (unsteady aerodynamic states). Trial steps never change the model.
+  virtual void accept(const MotionState&) {}
   /// An upper bound of the highest natural frequency at (t, s) (rad/s), for
   /// the stability limit of explicit schemes; 0 if unknown.
   virtual double max_frequency(const MotionState&) const { return 0.0; }

@@ -101,6 +101,10 @@ bool FeBladeSystem::begin_step(MotionState& s) {
   return hub_.update_engagement(rotor_speed_at(case_, s.t).fraction);
 }
 
+void FeBladeSystem::accept(const MotionState& s) {
+  if (case_.unsteady != nullptr) loads_.accept_states(instant_at(case_, s.t), s.q, s.v);
+}
+
 double FeBladeSystem::aero_torque_at(const MotionState& s) {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(size());
   loads_.add(instant_at(case_, s.t), s.q, s.v, f);

@@ -33,6 +33,7 @@ class FeBladeSystem : public BladeSystem {
   double event(int i, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const override;
   bool cross_event(int i, MotionState& s) override;
   bool begin_step(MotionState& s) override;
+  void accept(const MotionState& s) override;
 
   BladeSample sample(const MotionState& s) const override { return hub_.sample(s.q, s.v); }
   double aero_torque_at(const MotionState& s) override;

@@ -50,6 +50,43 @@ Eigen::Matrix<double, 5, 1> station_values(const structure::BladeModel& model,
   return (Eigen::Matrix<double, 5, 1>() << d.w_m, d.dw, d.v_m, d.dv, d.phi_rad).finished();
 }
 
+ModalSpace::RigidRow rigid_row(const structure::BladeModel& model, const Eigen::MatrixXd& phi,
+                               const Eigen::VectorXd& u, const std::vector<AeroStation>& stations) {
+  ModalSpace::RigidRow row;
+  const Eigen::Index m = phi.cols();
+  row.mass = u.transpose() * (model.mass() * phi);
+  const Eigen::VectorXd k0u = model.stiffness_constant() * u;
+  const Eigen::VectorXd k2u = model.stiffness_per_omega2() * u;
+  row.k0 = k0u.transpose() * phi;  // K symmetric: uᵀ K Φ = (K u)ᵀ Φ.
+  row.k2 = k2u.transpose() * phi;
+  row.k0_u = u.dot(k0u);
+  row.k2_u = u.dot(k2u);
+  row.centrifugal = u.dot(model.centrifugal_load_per_omega2());
+  row.omega_dot = u.dot(model.omega_dot_load());
+  for (int c = 0; c < 3; ++c) row.gravity[c] = u.dot(model.gravity_load(Eigen::Vector3d::Unit(c)));
+  const auto ns = static_cast<Eigen::Index>(stations.size());
+  row.station_loads.resize(3 * ns);
+  for (Eigen::Index i = 0; i < ns; ++i) {
+    const AeroStation& a = stations[static_cast<std::size_t>(i)];
+    const structure::SectionDisplacement d = model.displacement_at(u, a.r_m);
+    row.station_loads.segment<3>(3 * i) << a.weight_m * d.w_m, a.weight_m * d.v_m,
+        a.weight_m * d.phi_rad;
+  }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.size());
+  row.coriolis_a.resize(m, m);
+  row.coriolis_b.resize(m);
+  row.coriolis_c.resize(m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const Eigen::VectorXd lin = model.coriolis_force(zero, phi.col(k), 1.0);
+    row.coriolis_c[k] = u.dot(lin);
+    row.coriolis_b[k] = u.dot(model.coriolis_force(u, phi.col(k), 1.0) - lin);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      row.coriolis_a(k, j) = u.dot(model.coriolis_force(phi.col(j), phi.col(k), 1.0) - lin);
+    }
+  }
+  return row;
+}
+
 ModalSpace project(const structure::BladeModel& model, structure::ModeSet set,
                    const Eigen::VectorXd& u, const std::vector<AeroStation>& stations) {
   ModalSpace s;
@@ -131,6 +168,8 @@ ModalBasis build_modal_basis(const structure::BladeModel& model, double omega_re
         model,
         structure::compute_modes(model, omega_ref, structure::RootCondition::kCantilevered, modes),
         b.rigid_flap, b.stations);
+    b.cantilevered->rigid =
+        rigid_row(model, b.cantilevered->modes.shapes, b.rigid_flap, b.stations);
   }
   return b;
 }

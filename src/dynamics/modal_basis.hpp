@@ -38,6 +38,23 @@ struct ModalSpace {
   /// Φᵀ F_C(Φp + β_s u, Φṗ) = Σ_k ṗ_k (A_k p + β_s b_k + c_k) (c: precone).
   std::vector<Eigen::MatrixXd> coriolis_a;
   Eigen::MatrixXd coriolis_b, coriolis_c;  ///< Columns b_k, c_k.
+
+  /// The same projections on the rigid flap rotation u instead of Φ (the
+  /// cantilevered set): the moment the clamp exerts on the blade is the
+  /// virtual work of the residual over u, R = uᵀ (M q̈ − F), which is what the
+  /// flap hinge equation would need from the stop (Galerkin-consistent with the
+  /// modal truncation, and independent of the FE size).
+  struct RigidRow {
+    Eigen::RowVectorXd mass, k0, k2;  ///< uᵀ M Φ, uᵀ K0 Φ, uᵀ K2 Φ.
+    double k0_u = 0.0, k2_u = 0.0;    ///< uᵀ K0 u, uᵀ K2 u.
+    double centrifugal = 0.0, omega_dot = 0.0;
+    Eigen::RowVector3d gravity = Eigen::RowVector3d::Zero();
+    Eigen::RowVectorXd station_loads;  ///< Work of unit station loads over u (3 per station).
+    /// uᵀ F_C(Φp + β_s u, Φṗ) = Σ_k ṗ_k (a_k p + β_s b_k + c_k): rows a_k, entries b_k, c_k.
+    Eigen::MatrixXd coriolis_a;
+    Eigen::VectorXd coriolis_b, coriolis_c;
+  };
+  std::optional<RigidRow> rigid;
 };
 
 struct ModalBasis {

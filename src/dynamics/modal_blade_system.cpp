@@ -13,7 +13,6 @@ ModalBladeSystem::ModalBladeSystem(const BladeCase& c, const ModalBasis& basis, 
       basis_(basis),
       swapping_(swapping && basis.cantilevered),
       loads_(c, basis.stations),
-      full_loads_(c, gauss_stations(c.model, c.rotor)),
       hub_(c) {
   const Eigen::Index n = c.model.size();
   q_ = v_ = f_ = Eigen::VectorXd::Zero(n);
@@ -79,15 +78,8 @@ void ModalBladeSystem::modal_force(const Instant& at, const Eigen::VectorXd& p,
     coriolis += pd[k] * (sp.coriolis_a[static_cast<std::size_t>(k)] * p);
   }
   out += omega * coriolis;
-  if (case_.quasi_steady != nullptr && !motion_.empty()) {
-    station_values_ = sp.station_rows * p;
-    if (clamped_) station_values_ += beta_s * basis_.rigid_station;
-    const Eigen::VectorXd rates = sp.station_rows * pd;
-    for (std::size_t i = 0; i < motion_.size(); ++i) {
-      const auto v = station_values_.segment<5>(5 * static_cast<Eigen::Index>(i));
-      const auto r = rates.segment<5>(5 * static_cast<Eigen::Index>(i));
-      motion_[i] = {{v[0], v[1], v[2], v[3], v[4]}, {r[0], r[1], r[2], r[3], r[4]}};
-    }
+  if (case_.has_aero() && !motion_.empty()) {
+    station_motion(p, pd);
     loads_.aero_loads(at, motion_, station_loads_);
     load_values_.resize(3 * static_cast<Eigen::Index>(station_loads_.size()));
     for (std::size_t i = 0; i < station_loads_.size(); ++i) {
@@ -106,6 +98,24 @@ void ModalBladeSystem::modal_force(const Instant& at, const Eigen::VectorXd& p,
   for (const auto& dof : {root.flap_hinge, root.lag_hinge}) {
     if (dof) out += f_[*dof] * sp.modes.shapes.row(*dof).transpose();
   }
+}
+
+void ModalBladeSystem::station_motion(const Eigen::VectorXd& p, const Eigen::VectorXd& pd) const {
+  const ModalSpace& sp = space();
+  station_values_ = sp.station_rows * p;
+  if (clamped_) station_values_ += offset() * basis_.rigid_station;
+  station_rates_ = sp.station_rows * pd;
+  for (std::size_t i = 0; i < motion_.size(); ++i) {
+    const auto v = station_values_.segment<5>(5 * static_cast<Eigen::Index>(i));
+    const auto r = station_rates_.segment<5>(5 * static_cast<Eigen::Index>(i));
+    motion_[i] = {{v[0], v[1], v[2], v[3], v[4]}, {r[0], r[1], r[2], r[3], r[4]}};
+  }
+}
+
+void ModalBladeSystem::accept(const MotionState& s) {
+  if (case_.unsteady == nullptr) return;
+  station_motion(s.q, s.v);
+  loads_.accept_states(instant_at(case_, s.t), motion_);
 }
 
 void ModalBladeSystem::force(double t, const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
@@ -140,21 +150,20 @@ void ModalBladeSystem::solve_tangent(const Eigen::VectorXd& rhs, Eigen::VectorXd
 
 double ModalBladeSystem::reaction(double t, const Eigen::VectorXd& p,
                                   const Eigen::VectorXd& pd) const {
-  // R = (M q̈ − F)_β in full space, with q̈ = Φ p̈ and p̈ the modal force (modal mass I).
+  // R = uᵀ (M q̈ − F) with q̈ = Φ p̈ and p̈ the modal force (modal mass I); the
+  // modal force evaluation leaves the station loads and hinge moments behind.
   const Instant at = instant_at(case_, t);
   Eigen::VectorXd pdd;
   modal_force(at, p, pd, pdd, nullptr);
-  Eigen::VectorXd q, v;
-  physical(MotionState{t, p, pd, {}}, q, v);
-  Eigen::VectorXd f = case_.model.coriolis_force(q, v, at.omega_rad_per_s);
-  full_loads_.add(at, q, v, f);
-  hub_.add_moments(at, q, v, f);
-  const structure::BladeModel& model = case_.model;
-  const double w2 = at.omega_rad_per_s * at.omega_rad_per_s;
-  f -= model.stiffness_constant() * q + w2 * (model.stiffness_per_omega2() * q);
-  const Eigen::VectorXd inertia = model.mass() * (space().modes.shapes * pdd);
-  const int beta = *model.root_dofs().flap_hinge;
-  return inertia[beta] - f[beta];
+  const ModalSpace::RigidRow& u = *space().rigid;
+  const double omega = at.omega_rad_per_s, w2 = omega * omega, beta_s = offset();
+  double f = -(u.k0.dot(p) + w2 * u.k2.dot(p)) - beta_s * (u.k0_u + w2 * u.k2_u) +
+             w2 * u.centrifugal + at.omega_dot_rad_per_s2 * u.omega_dot +
+             (u.gravity * at.gravity_blade).value();
+  f += omega * (pd.dot(u.coriolis_a * p) + beta_s * pd.dot(u.coriolis_b) + pd.dot(u.coriolis_c));
+  if (case_.has_aero() && !motion_.empty()) f += u.station_loads.dot(load_values_);
+  f += f_[*case_.model.root_dofs().flap_hinge];  // Hinge moments (u_β = 1, no lag part).
+  return u.mass.dot(pdd) - f;
 }
 
 double ModalBladeSystem::event(int i, double t, const Eigen::VectorXd& p,

@@ -42,6 +42,7 @@ class ModalBladeSystem : public BladeSystem {
   double event(int i, double t, const Eigen::VectorXd& p, const Eigen::VectorXd& pd) const override;
   bool cross_event(int i, MotionState& s) override;
   bool begin_step(MotionState& s) override;
+  void accept(const MotionState& s) override;
   /// √(λmax(K0ₚ) + Ω² λmax(K2ₚ) + Σ k_stop |φ_hinge|²): a bound by Weyl's inequality.
   double max_frequency(const MotionState& s) const override;
 
@@ -60,6 +61,8 @@ class ModalBladeSystem : public BladeSystem {
   /// The modal force at (p, ṗ); also fills the hinge tangent if asked.
   void modal_force(const Instant& at, const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
                    Eigen::VectorXd& out, HingeTangent* tangent) const;
+  /// Fills motion_ (the aerodynamic stations' displacement and rates) from (p, ṗ).
+  void station_motion(const Eigen::VectorXd& p, const Eigen::VectorXd& pd) const;
   /// Puts the hinge angles and rates into the full-space scratch q_, v_ (and
   /// clears f_ there): the hinge elements read only those entries.
   void load_hinge_entries(const Eigen::VectorXd& p, const Eigen::VectorXd& pd) const;
@@ -73,8 +76,7 @@ class ModalBladeSystem : public BladeSystem {
   const BladeCase& case_;
   const ModalBasis& basis_;
   bool swapping_;
-  mutable BladeLoads loads_;       // On the modal aerodynamic strips.
-  mutable BladeLoads full_loads_;  // On the FE Gauss points (the clamp's reaction).
+  mutable BladeLoads loads_;  // On the modal aerodynamic strips.
   HubElements hub_;
   std::optional<int> clamped_;  ///< Index of the stop (hub_) the blade rests on.
   long swaps_ = 0;
@@ -82,7 +84,7 @@ class ModalBladeSystem : public BladeSystem {
   mutable Eigen::VectorXd q_, v_, f_;          // Full-space scratch (hinge dofs only).
   mutable std::vector<StationMotion> motion_;  // Per aerodynamic station.
   mutable std::vector<structure::SectionLoad> station_loads_;
-  mutable Eigen::VectorXd station_values_, load_values_;
+  mutable Eigen::VectorXd station_values_, station_rates_, load_values_;
 };
 
 }  // namespace bladesail::dynamics
