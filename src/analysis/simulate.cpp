@@ -1,5 +1,6 @@
 #include "analysis/simulate.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -130,6 +131,21 @@ struct BladeRun {
   std::vector<OutputRow> rows;
   dynamics::DriverStats stats;
 };
+
+/// a + w (b − a), field by field.
+dynamics::BladeSample interpolate(const dynamics::BladeSample& a, const dynamics::BladeSample& b,
+                                  double w) {
+  auto mix = [w](double x, double y) { return x + w * (y - x); };
+  return {mix(a.tip_flap_pct_R, b.tip_flap_pct_R),
+          mix(a.tip_flap_rate_pct_R_per_s, b.tip_flap_rate_pct_R_per_s),
+          mix(a.tip_lag_pct_R, b.tip_lag_pct_R),
+          mix(a.tip_twist_deg, b.tip_twist_deg),
+          mix(a.flap_hinge_deg, b.flap_hinge_deg),
+          mix(a.lag_hinge_deg, b.lag_hinge_deg),
+          mix(a.root_flap_moment_N_m, b.root_flap_moment_N_m),
+          mix(a.root_lag_moment_N_m, b.root_lag_moment_N_m),
+          mix(a.root_torsion_moment_N_m, b.root_torsion_moment_N_m)};
+}
 
 /// The structural model is linear in the hinge angles: a run whose hinges
 /// swing beyond this range is reported as failed rather than as an answer.
@@ -277,16 +293,27 @@ BladeRun run_blade(const rotor::Rotor& rotor, const Case& c, const SolverOptions
   }
   const double dt_out = 1.0 / c.history_rate_hz;
   double next_output = 0.0;
+  dynamics::BladeSample previous;
+  double previous_t = 0.0;
   auto observe = [&](const dynamics::MotionState& st) {
-    const dynamics::Instant at = dynamics::instant_at(bc, st.t);
-    const Instant when{st.t, 100.0 * at.speed_fraction,
-                       std::fmod(at.psi_rad * units::kRadToDeg, 360.0)};
+    const operation::RotorSpeedSample rs = dynamics::rotor_speed_at(bc, st.t);
+    const double psi = c.operation.initial_azimuth_rad + rs.azimuth_rad + bc.azimuth_offset_rad;
+    const Instant when{st.t, 100.0 * rs.fraction, std::fmod(psi * units::kRadToDeg, 360.0)};
     const dynamics::BladeSample sample = system.sample(st);
     run.metrics.observe(sample, when);
-    while (next_output <= st.t + 1e-9) {
-      run.rows.push_back({next_output, sample, system.aero_torque_at(st)});
-      next_output = dt_out * static_cast<double>(run.rows.size());
+    if (next_output <= st.t + 1e-9) {
+      // Rows at the exact output instants, interpolated between step ends (the
+      // torque is the step end's).
+      const double torque = system.aero_torque_at(st);
+      while (next_output <= st.t + 1e-9) {
+        const double span = st.t - previous_t;
+        const double w = span > 0.0 ? std::clamp((next_output - previous_t) / span, 0.0, 1.0) : 1.0;
+        run.rows.push_back({next_output, interpolate(previous, sample, w), torque});
+        next_output = dt_out * static_cast<double>(run.rows.size());
+      }
     }
+    previous = sample;
+    previous_t = st.t;
   };
   const dynamics::DriverOutcome out = dynamics::integrate(
       system, s, c.operation.duration_s,

@@ -439,7 +439,9 @@ json complete(const json& value, const Node& node, const Context& context) {
 
 std::optional<std::string> unit_of_key(std::string_view key) {
   // Longest suffixes first, so "_N_m2" wins over "_m2" and "_m".
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 34> kUnits{{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 36> kUnits{{
+      {"_N_m_s3_per_rad3", "N·m·s³/rad³"},
+      {"_N_m_per_rad3", "N·m/rad³"},
       {"_N_m_s_per_rad", "N·m·s/rad"},
       {"_N_m_per_rad", "N·m/rad"},
       {"_kg_per_m3", "kg/m³"},

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/units.hpp"
+
 namespace bladesail::dynamics {
 
 namespace {
@@ -229,6 +231,13 @@ double ModalBladeSystem::max_frequency(const MotionState& s) const {
     if (dof && !(flap && clamped_)) {
       lambda += hub_.stop(i).stiffness_N_m_per_rad * sp.modes.shapes.row(*dof).squaredNorm();
     }
+  }
+  if (const auto& kv = case_.rotor.hub.elastomeric_lag_damper; kv && root.lag_hinge) {
+    // Its tangent stiffness, bounded over the small-angle range (|ζ| ≤ 30°).
+    const double z = 30.0 * units::kDegToRad;
+    lambda +=
+        (kv->stiffness_N_m_per_rad + 3.0 * std::abs(kv->cubic_stiffness_N_m_per_rad3) * z * z) *
+        sp.modes.shapes.row(*root.lag_hinge).squaredNorm();
   }
   return std::sqrt(std::max(lambda, 0.0));
 }

@@ -118,6 +118,27 @@ Controls controls_from_json(const json& c) {
 
 namespace {
 
+/// A completed torque schedule, or `absent` when the key is not there.
+Schedule torque_schedule(const json& o, const char* key, double absent) {
+  return o.contains(key) ? schedule_from_json(o[key], key, 1.0) : Schedule(absent);
+}
+
+Drivetrain drivetrain_from_json(const json& o, const std::string& file) {
+  Drivetrain d;
+  d.inertia_kg_m2 = o["drivetrain_inertia_kg_m2"];
+  d.engine_torque_N_m = torque_schedule(o, "engine_torque_N_m", 0.0);
+  d.brake_torque_N_m = torque_schedule(o, "brake_torque_N_m", 0.0);
+  d.governed_fraction = o["governed_speed_pct"].get<double>() / 100.0;
+  d.initial_fraction = o["initial_speed_pct"].get<double>() / 100.0;
+  d.time_step_s = o["time_step_s"];
+  d.tolerance_pct = o["tolerance_pct"];
+  d.max_iterations = o["max_iterations"];
+  if (const std::string why = d.validate(); !why.empty()) {
+    throw InputError(file, "/operation/torque_driven", why);
+  }
+  return d;
+}
+
 RotorSpeedProfile analytic_profile(const json& a, OperationType type) {
   const std::string form = a["form"];
   if (form == "linear") {
@@ -160,6 +181,17 @@ Operation operation_from_case(const json& doc, const std::filesystem::path& base
     return op;
   }
   op.type = type == "engage" ? OperationType::kEngage : OperationType::kDisengage;
+  if (o.contains("torque_driven")) {
+    const json& td = o["torque_driven"];
+    op.drivetrain = drivetrain_from_json(td, file);
+    op.duration_s = td["duration_s"];
+    if (!(omega0 > 0.0)) {
+      throw InputError(file, "/operation/torque_driven",
+                       "a torque-driven operation needs the rotor's full speed (positive)");
+    }
+    op.profile = drive_unloaded(*op.drivetrain, omega0, op.duration_s);
+    return op;
+  }
   if (o.contains("profile")) {
     std::filesystem::path p = o["profile"].get<std::string>();
     if (p.is_relative()) p = base_dir / p;

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "operation/drivetrain.hpp"
 #include "operation/rotor_speed_profile.hpp"
 #include "operation/schedule.hpp"
 
@@ -49,8 +50,14 @@ struct Controls {
 
 struct Operation {
   OperationType type = OperationType::kConstant;
+  /// The prescribed rotor speed. For a torque-driven operation: the unloaded
+  /// drivetrain solution (no blade inertia, no blade torque), the first guess of
+  /// the fixed-point coupling, which the transient solver replaces.
   RotorSpeedProfile profile;
-  double duration_s = 0.0;           ///< Case length: profile end plus extra time.
+  /// Set for a torque-driven operation (engine and brake torques on the drivetrain).
+  std::optional<Drivetrain> drivetrain;
+  /// Case length: profile end plus extra time, or torque_driven/duration_s.
+  double duration_s = 0.0;
   double initial_azimuth_rad = 0.0;  ///< ψ₀ of the master blade (blade 1).
   Controls controls;
 
@@ -73,7 +80,10 @@ Controls controls_from_json(const nlohmann::json& controls);
 /// "controls", "initial_azimuth_deg"); relative profile paths resolve against
 /// `base_dir`. `file` and the JSON pointers name the input in errors.
 /// For a constant operation, the duration is `revolutions` turns at that speed
-/// and needs `omega0_rad_per_s` (the rotor's full speed).
+/// and needs `omega0_rad_per_s` (the rotor's full speed). For a torque-driven
+/// one, `drivetrain` is set, the duration is torque_driven/duration_s and
+/// `profile` is the unloaded drivetrain solution (first guess only: it ignores
+/// the blades' inertia and torque, so it runs up faster than the coupled one).
 Operation operation_from_case(const nlohmann::json& completed_case,
                               const std::filesystem::path& base_dir, double omega0_rad_per_s,
                               const std::string& file = "");

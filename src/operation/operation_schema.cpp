@@ -9,16 +9,70 @@ using nlohmann::json;
 
 namespace {
 
-/// A profile given either by a table or analytically, never both.
-Check table_or_analytic() {
-  return {"exactly one of profile and analytic",
-          [](const json& v, const std::string& ptr, const Report& report) {
-            const bool p = v.contains("profile"), a = v.contains("analytic");
-            if (p == a) {
-              report.add(ptr, p ? "give either \"profile\" or \"analytic\", not both"
-                                : "missing \"profile\" (a table) or \"analytic\" (a formula)");
-            }
-          }};
+/// A schedule of `key` whose values follow `value` (see schedule_schema()).
+Node value_schedule(const std::string& key, const std::string& doc, Node value) {
+  Node breakpoint_pct = number("Rotor speed breakpoint (%NR).").in_range(0.0, 200.0);
+  Node breakpoint_s = number("Time breakpoint.").nonnegative();
+  Node n = object(
+      doc + " Piecewise linear; end values held outside the breakpoints.",
+      {
+          optional_absent("rotor_speed_pct",
+                          array(breakpoint_pct, "Breakpoints in rotor speed, strictly increasing.")
+                              .at_least_items(1),
+                          "time_s breakpoints are used"),
+          optional_absent(
+              "time_s",
+              array(breakpoint_s, "Breakpoints in time, strictly increasing.").at_least_items(1),
+              "rotor_speed_pct breakpoints are used"),
+          required(key, array(value, "Values at the breakpoints.").at_least_items(1)),
+      });
+  n.check(
+      {"exactly one of rotor_speed_pct and time_s, increasing strictly, with as many "
+       "values as breakpoints",
+       [key](const json& v, const std::string& ptr, const Report& report) {
+         const bool r = v.contains("rotor_speed_pct"), t = v.contains("time_s");
+         if (r == t) {
+           report.add(ptr, "give exactly one of \"rotor_speed_pct\" and \"time_s\"");
+           return;
+         }
+         const std::string bk = r ? "rotor_speed_pct" : "time_s";
+         const json& b = v[bk];
+         for (std::size_t i = 1; i < b.size(); ++i) {
+           if (!(b[i].get<double>() > b[i - 1].get<double>())) {
+             report.add(ptr + "/" + bk + "/" + std::to_string(i),
+                        "breakpoints must increase strictly");
+           }
+         }
+         if (v[key].size() != b.size()) {
+           report.add(ptr + "/" + key, "expected " + std::to_string(b.size()) +
+                                           " values (one per breakpoint), got " +
+                                           std::to_string(v[key].size()));
+         }
+       }});
+  return n;
+}
+
+/// The rotor speed given exactly one way: a table, a formula or the drivetrain.
+Check one_rotor_speed_source() {
+  return {
+      "exactly one of profile, analytic and torque_driven; extra_time_s only with a profile "
+      "or analytic form",
+      [](const json& v, const std::string& ptr, const Report& report) {
+        const int given = static_cast<int>(v.contains("profile")) +
+                          static_cast<int>(v.contains("analytic")) +
+                          static_cast<int>(v.contains("torque_driven"));
+        if (given > 1) {
+          report.add(ptr, "give only one of \"profile\", \"analytic\" and \"torque_driven\"");
+        } else if (given == 0) {
+          report.add(ptr,
+                     "missing \"profile\" (a table), \"analytic\" (a formula) or "
+                     "\"torque_driven\" (engine and brake torques on the drivetrain)");
+        } else if (v.contains("torque_driven") && v.contains("extra_time_s")) {
+          report.add(ptr + "/extra_time_s",
+                     "a torque-driven operation lasts torque_driven/duration_s; "
+                     "\"extra_time_s\" applies to a profile or an analytic form only");
+        }
+      }};
 }
 
 Field profile_field() {
@@ -27,7 +81,7 @@ Field profile_field() {
       path("Rotor speed table: CSV with columns time_s (from 0, strictly increasing) and "
            "rotor_speed_pct; interpolated by a monotone cubic (PCHIP).")
           .refers_to("profile"),
-      "the analytic form is used");
+      "the analytic form or the drivetrain is used");
 }
 
 Field extra_time_field() {
@@ -80,11 +134,84 @@ Node disengage_analytic() {
       });
 }
 
-Node profile_alternative(const std::string& doc, Node analytic) {
+Node torque_schedule(const std::string& key, const std::string& doc) {
+  return value_schedule(key, doc, number("Torque at the breakpoint.").nonnegative());
+}
+
+/// The drivetrain alternative; `engage` sets the default initial speed and
+/// whether an engine torque is required.
+Node torque_driven(bool engage) {
+  Field engine =
+      engage ? required("engine_torque_N_m",
+                        torque_schedule("engine_torque_N_m",
+                                        "Engine torque at the rotor shaft (all engines, referred "
+                                        "through the gearbox), before the governor."))
+             : optional_absent("engine_torque_N_m",
+                               torque_schedule("engine_torque_N_m",
+                                               "Engine torque at the rotor shaft, before the "
+                                               "governor."),
+                               "no engine torque (engine declutched)");
   Node n = object(
-      doc, {profile_field(), optional_absent("analytic", std::move(analytic), "the table is used"),
+      "Rotor speed from the drivetrain: (I_d + I_blades) dΩ/dt = Q_engine − Q_blades − Q_brake, "
+      "with a Coulomb brake that holds the rotor at rest and a governor that holds the governed "
+      "speed (docs/theory/environment.md §5.1). The transient is coupled to it by a fixed-point "
+      "iteration on Ω(t); the first guess is the unloaded solution (no blade inertia, no blade "
+      "torque).",
+      {
+          required("drivetrain_inertia_kg_m2",
+                   number("Polar inertia of engines, transmission, shafts and hub referred to "
+                          "the rotor shaft, blades excluded.")
+                       .positive()),
+          std::move(engine),
+          optional_absent("brake_torque_N_m",
+                          torque_schedule("brake_torque_N_m",
+                                          "Rotor brake torque (Coulomb friction magnitude)."),
+                          "no brake"),
+          optional("governed_speed_pct",
+                   number("Rotor speed the engine governor holds.").above(0.0).at_most(200.0),
+                   100.0),
+          optional(
+              "initial_speed_pct",
+              number("Rotor speed at t = 0 (at most the governed speed).").in_range(0.0, 200.0),
+              engage ? 0.0 : 100.0),
+          required("duration_s", number("Length of the case.").positive()),
+          optional("time_step_s", number("Fixed step of the drivetrain integration.").positive(),
+                   0.01),
+          optional("tolerance_pct",
+                   number("Fixed point converged when the rotor speed changes by at most this "
+                          "(max over time, %NR) between two iterations.")
+                       .positive(),
+                   0.05),
+          optional(
+              "max_iterations",
+              integer("Maximum blade transients of the fixed-point iteration.").in_range(1, 100),
+              8),
+      });
+  n.check({"initial speed at most the governed speed; time step at most the duration",
+           [engage](const json& v, const std::string& ptr, const Report& report) {
+             const double gov = v.value("governed_speed_pct", 100.0);
+             const double init = v.value("initial_speed_pct", engage ? 0.0 : 100.0);
+             if (init > gov) {
+               report.add(ptr + "/initial_speed_pct", "initial speed " + std::to_string(init) +
+                                                          " %NR exceeds the governed speed " +
+                                                          std::to_string(gov) + " %NR");
+             }
+             if (v.contains("time_step_s") &&
+                 v["time_step_s"].get<double>() > v["duration_s"].get<double>()) {
+               report.add(ptr + "/time_step_s", "time step longer than duration_s");
+             }
+           }});
+  return n;
+}
+
+Node profile_alternative(const std::string& doc, Node analytic, bool engage) {
+  Node n = object(
+      doc, {profile_field(),
+            optional_absent("analytic", std::move(analytic), "the table or the drivetrain is used"),
+            optional_absent("torque_driven", torque_driven(engage),
+                            "the table or the analytic form is used"),
             extra_time_field()});
-  n.check(table_or_analytic());
+  n.check(one_rotor_speed_source());
   return n;
 }
 
@@ -94,9 +221,10 @@ Node operation_schema() {
   return variant(
       "type", "How the rotor speed varies during the case.",
       {
-          {"engage", profile_alternative("Run-up from rest (0 → 100 %NR).", engage_analytic())},
+          {"engage",
+           profile_alternative("Run-up from rest (0 → 100 %NR).", engage_analytic(), true)},
           {"disengage",
-           profile_alternative("Run-down to rest (100 → 0 %NR).", disengage_analytic())},
+           profile_alternative("Run-down to rest (100 → 0 %NR).", disengage_analytic(), false)},
           {"constant",
            object(
                "Constant rotor speed (periodic response).",
@@ -124,47 +252,9 @@ const std::vector<std::pair<std::string, std::string>>& schedulable_quantities()
 }
 
 Node schedule_schema(const std::string& key, const std::string& doc, bool dimensionless) {
-  Node breakpoint_pct = number("Rotor speed breakpoint (%NR).").in_range(0.0, 200.0);
-  Node breakpoint_s = number("Time breakpoint.").nonnegative();
   Node value = number("Value at the breakpoint.");
   if (dimensionless) value.in_range(0.0, 1.0).dimensionless();
-  Node n = object(
-      doc + " Piecewise linear; end values held outside the breakpoints.",
-      {
-          optional_absent("rotor_speed_pct",
-                          array(breakpoint_pct, "Breakpoints in rotor speed, strictly increasing.")
-                              .at_least_items(1),
-                          "time_s breakpoints are used"),
-          optional_absent(
-              "time_s",
-              array(breakpoint_s, "Breakpoints in time, strictly increasing.").at_least_items(1),
-              "rotor_speed_pct breakpoints are used"),
-          required(key, array(value, "Values at the breakpoints.").at_least_items(1)),
-      });
-  n.check(
-      {"exactly one of rotor_speed_pct and time_s, increasing strictly, with as many "
-       "values as breakpoints",
-       [key](const json& v, const std::string& ptr, const Report& report) {
-         const bool r = v.contains("rotor_speed_pct"), t = v.contains("time_s");
-         if (r == t) {
-           report.add(ptr, "give exactly one of \"rotor_speed_pct\" and \"time_s\"");
-           return;
-         }
-         const std::string bk = r ? "rotor_speed_pct" : "time_s";
-         const json& b = v[bk];
-         for (std::size_t i = 1; i < b.size(); ++i) {
-           if (!(b[i].get<double>() > b[i - 1].get<double>())) {
-             report.add(ptr + "/" + bk + "/" + std::to_string(i),
-                        "breakpoints must increase strictly");
-           }
-         }
-         if (v[key].size() != b.size()) {
-           report.add(ptr + "/" + key, "expected " + std::to_string(b.size()) +
-                                           " values (one per breakpoint), got " +
-                                           std::to_string(v[key].size()));
-         }
-       }});
-  return n;
+  return value_schedule(key, doc, std::move(value));
 }
 
 Node controls_schema() {

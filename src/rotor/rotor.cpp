@@ -88,6 +88,12 @@ Hub read_hub(const json& j) {
     fd.active_below = d["active_below_pct"].get<double>() / 100.0;
     h.flap_damper = fd;
   }
+  if (j.contains("elastomeric_lag_damper")) {
+    const json& d = j["elastomeric_lag_damper"];
+    h.elastomeric_lag_damper = ElastomericDamper{
+        d["stiffness_N_m_per_rad"].get<double>(), d["cubic_stiffness_N_m_per_rad3"].get<double>(),
+        d["damping_N_m_s_per_rad"].get<double>(), d["cubic_damping_N_m_s3_per_rad3"].get<double>()};
+  }
   const json& stops = j["stops"];
   h.stops.droop = read_stop(stops, "droop");
   h.stops.flap = read_stop(stops, "flap");

@@ -51,6 +51,18 @@ struct FlapDamper {
   double active_below = 1.0;  ///< Ω/Ω₀.
 };
 
+/// An elastomeric lag damper as a nonlinear Kelvin–Voigt element (spring and
+/// dashpot in parallel at the lag hinge, each with a cubic term):
+///   M = −(k ζ + k₃ ζ³) − (c ζ̇ + c₃ ζ̇³).
+/// With k₃ = c₃ = 0 it is the linear Kelvin–Voigt damper. It adds to the linear
+/// viscous lag damper and the lag hinge spring of the hub.
+struct ElastomericDamper {
+  double stiffness_N_m_per_rad = 0.0;
+  double cubic_stiffness_N_m_per_rad3 = 0.0;
+  double damping_N_m_s_per_rad = 0.0;
+  double cubic_damping_N_m_s3_per_rad3 = 0.0;
+};
+
 struct Hub {
   HubType type = HubType::kArticulated;
   int blades = 1;
@@ -67,6 +79,7 @@ struct Hub {
   std::optional<double> control_stiffness_N_m_per_rad;
   double lag_damping_N_m_s_per_rad = 0.0;
   std::optional<FlapDamper> flap_damper;
+  std::optional<ElastomericDamper> elastomeric_lag_damper;
   Stops stops;
 
   /// Radius where the elastic blade starts (lag hinge, or the clamp).

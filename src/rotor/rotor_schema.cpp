@@ -1,6 +1,7 @@
 // The rotor file format (kind "rotor"). docs/file-formats.md is generated from
 // this definition; see core/schema.hpp.
 #include <cmath>
+#include <numbers>
 
 #include "core/schema.hpp"
 #include "rotor/rotor.hpp"
@@ -81,6 +82,33 @@ Node stops_schema() {
   return stops;
 }
 
+Node elastomeric_damper_schema() {
+  Node n = object(
+      "Elastomeric lag damper at the lag hinge, a nonlinear Kelvin–Voigt element: "
+      "M = −(k ζ + k₃ ζ³) − (c ζ̇ + c₃ ζ̇³), in addition to lag_damper_N_m_s_per_rad and "
+      "lag_spring_N_m_per_rad.",
+      {
+          optional("stiffness_N_m_per_rad", number("Linear stiffness k.").nonnegative(), 0.0),
+          optional("cubic_stiffness_N_m_per_rad3",
+                   number("Cubic stiffness k₃ (negative: softening)."), 0.0),
+          optional("damping_N_m_s_per_rad", number("Linear damping c.").nonnegative(), 0.0),
+          optional("cubic_damping_N_m_s3_per_rad3",
+                   number("Cubic damping c₃ (hardening only).").nonnegative(), 0.0),
+      });
+  n.check(Check{"the tangent stiffness k + 3 k₃ ζ² stays positive up to ζ = 30°",
+                [](const json& v, const std::string& ptr, const Report& report) {
+                  const double k = v.value("stiffness_N_m_per_rad", 0.0);
+                  const double k3 = v.value("cubic_stiffness_N_m_per_rad3", 0.0);
+                  const double z = 30.0 * std::numbers::pi / 180.0;
+                  if (k + 3.0 * k3 * z * z <= 0.0 && k3 < 0.0) {
+                    report.add(ptr + "/cubic_stiffness_N_m_per_rad3",
+                               "expected k₃ > −k/(3 ζ²) at ζ = 30° (" +
+                                   json(-k / (3.0 * z * z)).dump() + "), got " + json(k3).dump());
+                  }
+                }});
+  return n;
+}
+
 Node flap_damper_schema() {
   Node n = object(
       "Discrete viscous damper at the flap hinge (passive blade-sailing control). Give its "
@@ -145,6 +173,8 @@ Node hub_schema() {
           optional("lag_damper_N_m_s_per_rad",
                    number("Linear viscous lag damper at the lag hinge.").nonnegative(), 0.0),
           optional_absent("flap_damper", flap_damper_schema(), "no flap damper"),
+          optional_absent("elastomeric_lag_damper", elastomeric_damper_schema(),
+                          "no elastomeric lag damper"),
           optional("stops", stops_schema(), json::object()),
       });
   hub.check(Check{

@@ -58,9 +58,21 @@ HingeMoment flap_hinge_moment(const rotor::Hub& hub, const StopEngagement& engag
   return m;
 }
 
+HingeMoment elastomeric_moment(const rotor::ElastomericDamper& d, const HingeState& zeta) {
+  const double z = zeta.angle_rad, r = zeta.rate_rad_per_s;
+  HingeMoment m;
+  m.moment_N_m = -(d.stiffness_N_m_per_rad + d.cubic_stiffness_N_m_per_rad3 * z * z) * z -
+                 (d.damping_N_m_s_per_rad + d.cubic_damping_N_m_s3_per_rad3 * r * r) * r;
+  m.d_angle_N_m_per_rad = -(d.stiffness_N_m_per_rad + 3.0 * d.cubic_stiffness_N_m_per_rad3 * z * z);
+  m.d_rate_N_m_s_per_rad =
+      -(d.damping_N_m_s_per_rad + 3.0 * d.cubic_damping_N_m_s3_per_rad3 * r * r);
+  return m;
+}
+
 HingeMoment lag_hinge_moment(const rotor::Hub& hub, const StopEngagement& engaged,
                              const HingeState& zeta) {
   HingeMoment m = damper_moment(hub.lag_damping_N_m_s_per_rad, zeta);
+  if (hub.elastomeric_lag_damper) m += elastomeric_moment(*hub.elastomeric_lag_damper, zeta);
   if (hub.stops.lead && engaged.lead) m += stop_moment(*hub.stops.lead, StopSide::kUpper, zeta);
   if (hub.stops.lag && engaged.lag) m += stop_moment(*hub.stops.lag, StopSide::kLower, zeta);
   return m;

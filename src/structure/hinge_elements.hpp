@@ -56,7 +56,11 @@ StopEngagement update_engagement(const rotor::Stops& stops, double speed_fractio
 HingeMoment flap_hinge_moment(const rotor::Hub& hub, const StopEngagement& engaged,
                               double speed_fraction, const HingeState& beta);
 
-/// Total lag hinge moment: lead and lag stops (if engaged) and the lag damper.
+/// The elastomeric (nonlinear Kelvin–Voigt) lag damper's moment.
+HingeMoment elastomeric_moment(const rotor::ElastomericDamper& d, const HingeState& zeta);
+
+/// Total lag hinge moment: lead and lag stops (if engaged), the viscous lag
+/// damper and the elastomeric one (the lag spring is in K0, not here).
 HingeMoment lag_hinge_moment(const rotor::Hub& hub, const StopEngagement& engaged,
                              const HingeState& zeta);
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "operation/drivetrain.hpp"
 #include "operation/operation_loader.hpp"
 #include "operation/operation_schema.hpp"
 #include "operation/piecewise_cubic.hpp"
@@ -157,6 +158,133 @@ TEST(OperationSchema, RejectsInconsistentInput) {
       {{"schedules", {{"spoiler_fraction", {{"time_s", {0}}, {"spoiler_fraction", {1.5}}}}}}});
   ASSERT_EQ(frac.size(), 1u);
   EXPECT_EQ(frac[0].pointer, "/x/schedules/spoiler_fraction/spoiler_fraction/0");
+}
+
+json torque_driven(json extra = json::object()) {
+  json td = {{"drivetrain_inertia_kg_m2", 1500.0},
+             {"engine_torque_N_m", {{"time_s", {0, 5}}, {"engine_torque_N_m", {0, 8000}}}},
+             {"brake_torque_N_m", {{"time_s", {0, 3, 4}}, {"brake_torque_N_m", {2e4, 2e4, 0}}}},
+             {"duration_s", 40.0}};
+  for (const auto& [k, v] : extra.items()) td[k] = v;
+  return td;
+}
+
+std::vector<std::string> pointers(const std::vector<InputIssue>& issues) {
+  std::vector<std::string> p;
+  for (const auto& i : issues) p.push_back(i.pointer);
+  return p;
+}
+
+TEST(OperationSchema, TorqueDrivenAlternativeAndItsErrors) {
+  const schema::Node op = operation_schema();
+  using V = std::vector<std::string>;
+  EXPECT_TRUE(check(op, {{"type", "engage"}, {"torque_driven", torque_driven()}}).empty());
+  // A disengagement needs no engine torque.
+  json dis = torque_driven();
+  dis.erase("engine_torque_N_m");
+  EXPECT_TRUE(check(op, {{"type", "disengage"}, {"torque_driven", dis}}).empty());
+  // Engagement without an engine torque (a missing key is reported at its object).
+  const auto no_engine = check(op, {{"type", "engage"}, {"torque_driven", dis}});
+  ASSERT_EQ(pointers(no_engine), V{"/x/torque_driven"});
+  EXPECT_NE(no_engine[0].message.find("missing required key \"engine_torque_N_m\""),
+            std::string::npos);
+  // Both a profile and the drivetrain: one issue at the operation, naming all three.
+  const auto both =
+      check(op, {{"type", "engage"}, {"profile", kProfile}, {"torque_driven", torque_driven()}});
+  ASSERT_EQ(pointers(both), V{"/x"});
+  EXPECT_NE(both[0].message.find("\"torque_driven\""), std::string::npos) << both[0].message;
+  EXPECT_NE(check(op, {{"type", "engage"}})[0].message.find("torque_driven"), std::string::npos);
+  // Negative inertia, missing duration, negative torque, inconsistent speeds, extra time.
+  EXPECT_EQ(
+      pointers(check(op, {{"type", "engage"},
+                          {"torque_driven", torque_driven({{"drivetrain_inertia_kg_m2", -5.0}})}})),
+      V{"/x/torque_driven/drivetrain_inertia_kg_m2"});
+  json no_duration = torque_driven();
+  no_duration.erase("duration_s");
+  const auto missing = check(op, {{"type", "engage"}, {"torque_driven", no_duration}});
+  ASSERT_EQ(pointers(missing), V{"/x/torque_driven"});
+  EXPECT_NE(missing[0].message.find("missing required key \"duration_s\""), std::string::npos);
+  json negative = torque_driven();
+  negative["engine_torque_N_m"]["engine_torque_N_m"] = {0, -10};
+  EXPECT_EQ(pointers(check(op, {{"type", "engage"}, {"torque_driven", negative}})),
+            V{"/x/torque_driven/engine_torque_N_m/engine_torque_N_m/1"});
+  EXPECT_EQ(pointers(check(op, {{"type", "disengage"},
+                                {"torque_driven", torque_driven({{"governed_speed_pct", 95.0}})}})),
+            V{"/x/torque_driven/initial_speed_pct"});  // default initial speed 100 %NR
+  EXPECT_EQ(pointers(check(op, {{"type", "engage"},
+                                {"torque_driven", torque_driven({{"time_step_s", 50.0}})}})),
+            V{"/x/torque_driven/time_step_s"});
+  EXPECT_EQ(
+      pointers(check(
+          op, {{"type", "engage"}, {"torque_driven", torque_driven()}, {"extra_time_s", 2.0}})),
+      V{"/x/extra_time_s"});
+}
+
+TEST(OperationLoader, TorqueDrivenOperationStartsFromTheUnloadedSolution) {
+  const schema::Context ctx = schema::context_for_file(fs::path(BLADESAIL_SOURCE_DIR) / "x.json");
+  json doc;
+  doc["operation"] = schema::complete({{"type", "engage"}, {"torque_driven", torque_driven()}},
+                                      operation_schema(), ctx);
+  const Operation op = operation_from_case(doc, ".", 27.65, "case.json");
+  ASSERT_TRUE(op.drivetrain.has_value());
+  EXPECT_EQ(op.type, OperationType::kEngage);
+  EXPECT_EQ(op.duration_s, 40.0);
+  EXPECT_EQ(op.drivetrain->inertia_kg_m2, 1500.0);
+  EXPECT_EQ(op.drivetrain->governed_fraction, 1.0);
+  EXPECT_EQ(op.drivetrain->initial_fraction, 0.0);
+  EXPECT_EQ(op.drivetrain->time_step_s, 0.01);
+  EXPECT_EQ(op.drivetrain->tolerance_pct, 0.05);
+  EXPECT_EQ(op.drivetrain->max_iterations, 8);
+  EXPECT_EQ(op.drivetrain->brake_torque_N_m.value(3.5, 0.0), 1e4);
+  // Unloaded: held by the brake until Q_e = 1600 t equals Q_b = 2e4 (4 − t)
+  // (t_b = 80000/21600 = 3.7037 s), then I_d Ω̇ = Q_e − Q_b with no blades.
+  EXPECT_EQ(op.profile.fraction(3.7), 0.0);
+  EXPECT_GT(op.profile.fraction(3.72), 0.0);
+  EXPECT_EQ(op.profile.end_s(), 40.0);
+  EXPECT_EQ(op.profile.fraction(40.0), 1.0);
+  // Disengagement defaults: from 100 %NR.
+  json dis = torque_driven();
+  dis.erase("engine_torque_N_m");
+  doc["operation"] =
+      schema::complete({{"type", "disengage"}, {"torque_driven", dis}}, operation_schema(), ctx);
+  const Operation d = operation_from_case(doc, ".", 27.65);
+  EXPECT_EQ(d.drivetrain->initial_fraction, 1.0);
+  EXPECT_EQ(d.drivetrain->engine_torque_N_m.value(1.0, 50.0), 0.0);
+  EXPECT_EQ(d.profile.fraction(0.0), 1.0);
+  // I_d Ω₀ / Q_b = 1500·27.65/2e4 = 2.07 s < 3 s: at rest before the brake is released.
+  EXPECT_EQ(d.profile.fraction(2.1), 0.0);
+  EXPECT_EQ(d.profile.fraction(40.0), 0.0);
+}
+
+TEST(OperationLoader, TorqueDrivenExampleIsWhatItsDescriptionSays) {
+  // studies/examples/h46_engage_torque.json: brake-on start, breakaway near
+  // 2.8 s; the unloaded first guess reaches 100 %NR at 8.7 s; with the H-46
+  // blades (3 × ∫ m r² dr = 4473 kg·m² from data/rotors/h46.json) and a
+  // profile-drag torque kΩ² (k = N ρ c C_d0 (R⁴ − r₀⁴)/8 = 7.7 N·m·s², C_d0 = 0.01)
+  // it reaches 100 %NR in 20–30 s, as the measured H-46 engagement does (26 s).
+  const fs::path file = fs::path(BLADESAIL_SOURCE_DIR) / "studies/examples/h46_engage_torque.json";
+  std::ifstream in(file);
+  const json example = json::parse(in);
+  json doc;
+  doc["operation"] =
+      schema::complete(example["operation"], operation_schema(), schema::context_for_file(file));
+  const Operation op = operation_from_case(doc, file.parent_path(), 27.65, file.string());
+  ASSERT_TRUE(op.drivetrain.has_value());
+  auto reaches_full_speed = [](const DrivetrainSolution& s) {
+    for (const auto& e : s.events) {
+      if (e.kind == DrivetrainEvent::Kind::kGovernorCapture) return e.time_s;
+    }
+    return -1.0;
+  };
+  const DrivetrainSolution unloaded = integrate_drivetrain(
+      *op.drivetrain, 27.65, 0.0, [](double, double) { return 0.0; }, op.duration_s);
+  EXPECT_NEAR(unloaded.events.front().time_s, 2.8, 0.1);  // breakaway
+  EXPECT_NEAR(reaches_full_speed(unloaded), 8.7, 0.1);
+  EXPECT_NEAR(op.profile.fraction(8.0), unloaded.profile().fraction(8.0), 1e-15);
+  const DrivetrainSolution loaded = integrate_drivetrain(
+      *op.drivetrain, 27.65, 4473.0, [](double, double w) { return 7.7 * w * w; }, op.duration_s);
+  EXPECT_GT(reaches_full_speed(loaded), 20.0);
+  EXPECT_LT(reaches_full_speed(loaded), 30.0);
 }
 
 }  // namespace

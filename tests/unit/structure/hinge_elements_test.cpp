@@ -1,6 +1,8 @@
 // Stops, stop engagement (retraction hysteresis) and hinge dampers as pure functions.
 #include "structure/hinge_elements.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace bladesail::structure {
@@ -55,6 +57,26 @@ TEST(HingeMoments, FlapDamperOnlyInItsSpeedBand) {
   const HingeMoment lag = lag_hinge_moment(hub, engaged, {0.0, -0.1});
   EXPECT_NEAR(lag.moment_N_m, 300.0, 1e-9);
   EXPECT_EQ(lag.d_rate_N_m_s_per_rad, -3000.0);
+}
+
+TEST(HingeMoments, ElastomericDamperMomentAndTangent) {
+  const rotor::ElastomericDamper d{2.0e4, -1.5e4, 800.0, 50.0};
+  const HingeState z{0.12, -0.7};
+  const HingeMoment m = elastomeric_moment(d, z);
+  EXPECT_NEAR(
+      m.moment_N_m,
+      -(2.0e4 * 0.12 - 1.5e4 * std::pow(0.12, 3)) - (800.0 * -0.7 + 50.0 * std::pow(-0.7, 3)),
+      1e-9);
+  // The tangent is the derivative of the moment (central differences, O(δ²)).
+  const double h = 1e-6;
+  const auto at = [&](double a, double r) { return elastomeric_moment(d, {a, r}).moment_N_m; };
+  EXPECT_NEAR(m.d_angle_N_m_per_rad, (at(0.12 + h, -0.7) - at(0.12 - h, -0.7)) / (2 * h), 1e-4);
+  EXPECT_NEAR(m.d_rate_N_m_s_per_rad, (at(0.12, -0.7 + h) - at(0.12, -0.7 - h)) / (2 * h), 1e-4);
+  // It adds to the viscous lag damper at the lag hinge.
+  rotor::Hub hub;
+  hub.lag_damping_N_m_s_per_rad = 100.0;
+  hub.elastomeric_lag_damper = d;
+  EXPECT_NEAR(lag_hinge_moment(hub, {}, z).moment_N_m, m.moment_N_m + 70.0, 1e-9);
 }
 
 }  // namespace
