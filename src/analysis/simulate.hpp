@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -104,6 +105,13 @@ struct SolverStatistics {
   double wall_time_s = 0.0;
 };
 
+/// How a torque-driven rotor speed converged (operation::Drivetrain).
+struct RotorSpeedCoupling {
+  int iterations = 0;       ///< Blade runs, each along the previous drivetrain solution.
+  double change_pct = 0.0;  ///< max |Ω_{k+1} − Ω_k| of the last iteration (%NR).
+  bool converged = false;
+};
+
 struct Result {
   bool ok = true;
   std::string failure;  ///< Why the run failed, with the blade and time.
@@ -111,6 +119,7 @@ struct Result {
   std::vector<BladeMetrics> blades;
   Range rotor_aero_torque_N_m;
   SolverStatistics statistics;
+  std::optional<RotorSpeedCoupling> coupling;  ///< Torque-driven cases.
   History history;
 
   /// Largest downward tip deflection over all blades (%R, positive down).

@@ -14,6 +14,9 @@ class BladeSystem : public EventModel {
   virtual BladeSample sample(const MotionState& s) const = 0;
   /// Aerodynamic torque of this blade at a state (N·m, opposing rotation).
   virtual double aero_torque_at(const MotionState& s) = 0;
+  /// Lag momentum ∫ m r v̇ dr of this blade about the shaft at a state
+  /// (N·m·s; its rate is the lag-inertia torque, dynamics/shaft_torque.hpp).
+  virtual double lag_momentum(const MotionState& s) const = 0;
   virtual const StopImpacts& impacts() const = 0;
   /// Physical displacement and velocity in the BladeModel dof space.
   virtual void physical(const MotionState& s, Eigen::VectorXd& q, Eigen::VectorXd& v) const = 0;

@@ -6,6 +6,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "core/error.hpp"
+#include "dynamics/shaft_torque.hpp"
 
 namespace bladesail::dynamics {
 
@@ -22,6 +23,7 @@ FeBladeSystem::FeBladeSystem(const BladeCase& c)
     : case_(c),
       loads_(c, gauss_stations(c.model, c.rotor)),
       hub_(c),
+      lag_row_(lag_inertia_row(c.model, c.rotor)),
       solvers_(std::make_unique<Solvers>()) {}
 
 FeBladeSystem::~FeBladeSystem() = default;

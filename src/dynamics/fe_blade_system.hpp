@@ -37,6 +37,7 @@ class FeBladeSystem : public BladeSystem {
 
   BladeSample sample(const MotionState& s) const override { return hub_.sample(s.q, s.v); }
   double aero_torque_at(const MotionState& s) override;
+  double lag_momentum(const MotionState& s) const override { return lag_row_.dot(s.v); }
   const StopImpacts& impacts() const override { return hub_.impacts(); }
   void physical(const MotionState& s, Eigen::VectorXd& q, Eigen::VectorXd& v) const override {
     q = s.q;
@@ -47,6 +48,7 @@ class FeBladeSystem : public BladeSystem {
   const BladeCase& case_;
   mutable BladeLoads loads_;
   HubElements hub_;
+  Eigen::VectorXd lag_row_;  // ℓ (shaft_torque.hpp).
   struct Solvers;
   std::unique_ptr<Solvers> solvers_;
 };

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/units.hpp"
+#include "dynamics/shaft_torque.hpp"
 
 namespace bladesail::dynamics {
 
@@ -18,6 +19,10 @@ ModalBladeSystem::ModalBladeSystem(const BladeCase& c, const ModalBasis& basis, 
       hub_(c) {
   const Eigen::Index n = c.model.size();
   q_ = v_ = f_ = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd lag = lag_inertia_row(c.model, c.rotor);
+  lag_row_hinged_ = basis.hinged.modes.shapes.transpose() * lag;
+  if (basis.cantilevered)
+    lag_row_cantilevered_ = basis.cantilevered->modes.shapes.transpose() * lag;
   motion_.resize(basis.stations.size());
 }
 

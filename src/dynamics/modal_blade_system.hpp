@@ -48,6 +48,9 @@ class ModalBladeSystem : public BladeSystem {
 
   BladeSample sample(const MotionState& s) const override;
   double aero_torque_at(const MotionState& s) override;
+  double lag_momentum(const MotionState& s) const override {
+    return (clamped_ ? lag_row_cantilevered_ : lag_row_hinged_).dot(s.v);
+  }
   const StopImpacts& impacts() const override { return hub_.impacts(); }
   void physical(const MotionState& s, Eigen::VectorXd& q, Eigen::VectorXd& v) const override;
 
@@ -78,6 +81,7 @@ class ModalBladeSystem : public BladeSystem {
   bool swapping_;
   mutable BladeLoads loads_;  // On the modal aerodynamic strips.
   HubElements hub_;
+  Eigen::VectorXd lag_row_hinged_, lag_row_cantilevered_;  // Φᵀ ℓ of each set.
   std::optional<int> clamped_;  ///< Index of the stop (hub_) the blade rests on.
   long swaps_ = 0;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
