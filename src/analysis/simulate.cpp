@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 #include <Eigen/QR>
 
@@ -179,8 +180,14 @@ void check_small_angles(BladeRun& run) {
   }
 }
 
+/// A start that cannot be computed: the blade's run fails with this reason.
+struct StartFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Static equilibrium at the starting rotor speed, in full space (the blade
-/// on its droop stop at rest). A blade that nothing holds starts undeformed.
+/// on its droop stop at rest). A blade that nothing holds (singular stiffness)
+/// starts undeformed; one whose equilibrium does not converge fails.
 dynamics::MotionState static_state(const dynamics::BladeCase& bc) {
   dynamics::FeBladeSystem fe(bc);
   dynamics::MotionState s;
@@ -189,7 +196,12 @@ dynamics::MotionState static_state(const dynamics::BladeCase& bc) {
     s.q[*beta] = bc.rotor.hub.stops.droop->angle_rad - 1e-3;
   }
   fe.begin_step(s);
-  if (!dynamics::static_equilibrium(fe, s).ok) s.q.setZero();
+  const dynamics::StaticResult r = dynamics::static_equilibrium(fe, s);
+  if (!r.ok && r.singular) {
+    s.q.setZero();
+  } else if (!r.ok) {
+    throw StartFailure("static equilibrium at the start: " + r.failure);
+  }
   s.v = Eigen::VectorXd::Zero(fe.size());
   return s;
 }
@@ -302,15 +314,17 @@ BladeRun run_blade(const rotor::Rotor& rotor, const Case& c, const SolverOptions
                                2.0 * units::kPi * blade / rotor.hub.blades,
                                sections.unsteady.get()};
   BladeRun run;
-  dynamics::MotionState s = initial_state(bc, c, options);
+  dynamics::MotionState s;
+  try {
+    s = initial_state(bc, c, options);
+  } catch (const StartFailure& e) {
+    run.ok = false;
+    run.failure = e.what();
+    return run;
+  }
   const std::unique_ptr<dynamics::BladeSystem> owned = make_system(bc, options, basis);
   dynamics::BladeSystem& system = *owned;
-  if (options.space != SolutionSpace::kFull) {
-    // Start in the hinged set (on a spring stop if the blade rests on one).
-    const dynamics::ModalSpace& sp = basis->hinged;
-    s.q = sp.phi_t_mass * s.q;
-    s.v = sp.phi_t_mass * s.v;
-  }
+  system.enter(s);
   const double dt_out = 1.0 / c.history_rate_hz;
   double next_output = 0.0;
   dynamics::BladeSample previous;

@@ -18,6 +18,9 @@ class BladeSystem : public EventModel {
   /// (N·m·s; its rate is the lag-inertia torque, dynamics/shaft_torque.hpp).
   virtual double lag_momentum(const MotionState& s) const = 0;
   virtual const StopImpacts& impacts() const = 0;
+  /// `s` holds a state in the BladeModel dof space (an initial condition):
+  /// maps it into this system's coordinates.
+  virtual void enter(MotionState&) {}
   /// Physical displacement and velocity in the BladeModel dof space.
   virtual void physical(const MotionState& s, Eigen::VectorXd& q, Eigen::VectorXd& v) const = 0;
 };

@@ -219,6 +219,27 @@ bool ModalBladeSystem::cross_event(int i, MotionState& s) {
   return true;
 }
 
+void ModalBladeSystem::enter(MotionState& s) {
+  const Eigen::VectorXd q = s.q, v = s.v;
+  const ModalSpace& hinged = basis_.hinged;
+  s.q = hinged.phi_t_mass * q;
+  s.v = hinged.phi_t_mass * v;
+  if (!swapping_) return;
+  hub_.update_engagement(rotor_speed_at(case_, s.t).fraction);
+  for (int i = 0; i < hub_.stop_count(); ++i) {
+    const StopId id = hub_.stop_id(i);
+    if ((id == StopId::kDroop || id == StopId::kFlap) && hub_.clearance(i, q) <= 0.0) {
+      clamped_ = i;  // The same projection as an impact, from the full state.
+      const ModalSpace& sp = space();
+      s.q = sp.phi_t_mass * (q - offset() * basis_.rigid_flap);
+      s.v = sp.phi_t_mass * v;
+      if (event(i, s.t, s.q, s.v) > 0.0) swap_to(std::nullopt, s);  // The stop would pull.
+      swaps_ = 0;
+      return;
+    }
+  }
+}
+
 bool ModalBladeSystem::begin_step(MotionState& s) {
   const bool changed = hub_.update_engagement(rotor_speed_at(case_, s.t).fraction);
   if (clamped_ && !hub_.engaged(hub_.stop_id(*clamped_))) swap_to(std::nullopt, s);  // Retracted.

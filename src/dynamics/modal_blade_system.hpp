@@ -43,6 +43,9 @@ class ModalBladeSystem : public BladeSystem {
   bool cross_event(int i, MotionState& s) override;
   bool begin_step(MotionState& s) override;
   void accept(const MotionState& s) override;
+  /// Into the hinged set, or with mode swapping into the cantilevered set if
+  /// the blade rests on its droop (flap) stop and the stop pushes.
+  void enter(MotionState& s) override;
   /// √(λmax(K0ₚ) + Ω² λmax(K2ₚ) + Σ k_stop |φ_hinge|²): a bound by Weyl's inequality.
   double max_frequency(const MotionState& s) const override;
 

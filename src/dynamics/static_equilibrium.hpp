@@ -4,7 +4,8 @@
 // so a hinge that has no stiffness at rest (a free lag hinge at Ω = 0) moves
 // under its load until a stop holds it, instead of making the tangent singular.
 // As τ grows the iteration becomes Newton's method on K, and it stops when
-// both the step and the force balance are converged.
+// the Newton correction is below the tolerance, or has stagnated at a level
+// (below 1e-7 relative) that only rounding explains.
 #pragma once
 
 #include <string>
@@ -15,6 +16,7 @@ namespace bladesail::dynamics {
 
 struct StaticResult {
   bool ok = false;
+  bool singular = false;  ///< Failed because nothing holds the blade (no stiffness).
   int iterations = 0;
   std::string failure;
 };

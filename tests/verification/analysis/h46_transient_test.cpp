@@ -45,6 +45,26 @@ TEST(H46Transient, FullSpaceAndModeSwappingAgreeWithinTwoPercent) {
   EXPECT_NEAR(swapped.max_up_tip_pct_R() / full.max_up_tip_pct_R(), 1.0, 0.02);
 }
 
+TEST(H46Transient, StaticStartHoldsOnFineMeshes) {
+  // The blade at rest on its droop stop: the static start must converge on a
+  // fine mesh too (rounding keeps Newton's correction above 1e-10 relative
+  // there) and agree with a coarser one; a start that fails fails the run.
+  double tip[2];
+  const int elements[2] = {40, 96};
+  for (int i = 0; i < 2; ++i) {
+    analysis::LoadedCase lc = h46_example(0.01);
+    lc.rotor.hub.blades = 1;
+    lc.rotor.blade.elements = elements[i];
+    lc.solver.space = analysis::SolutionSpace::kFull;
+    const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
+    ASSERT_TRUE(r.ok) << r.failure;
+    tip[i] = r.blades[0].tip_flap().min().value;
+  }
+  std::printf("tip at rest: %.6f %%R (40 elements), %.6f %%R (96)\n", tip[0], tip[1]);
+  EXPECT_LT(tip[0], -1.0);  // Drooping on the stop, not undeformed.
+  EXPECT_NEAR(tip[1], tip[0], 5e-3 * std::abs(tip[0]));
+}
+
 /// Lowest tip deflection over 2 revolutions of the H-46 blade at constant
 /// 20 %NR in vacuum with the shaft tilted 10° (gravity then forces the blade
 /// once per revolution), from static equilibrium, stops removed: smooth forces.
