@@ -41,6 +41,7 @@ demo: build
 	$(BIN) modal data/rotors/h46.json --speeds-pct 0,20,50,100,120 > $(RESULTS)/h46_fan_diagram.txt
 	@echo "H-46 fan diagram: $(RESULTS)/h46_fan_diagram.txt"
 	$(BIN) run studies/examples/h46_engage_linear.json --out $(RESULTS)/h46_engage_linear --threads $(JOBS)
+	$(BIN) run studies/examples/h46_engage_torque.json --out $(RESULTS)/h46_engage_torque --threads $(JOBS)
 	$(BIN) shol studies/examples/shol_h46_benchmark.json --out $(RESULTS)/shol_h46_frigate --threads $(JOBS)
 	@echo "Results are in $(RESULTS)/ (SHOL plot: $(RESULTS)/shol_h46_frigate/shol.svg)"
 

@@ -11,14 +11,16 @@
 
 namespace {
 
+using bladesail::analysis::AeroModel;
 using bladesail::analysis::SolutionSpace;
 using bladesail::dynamics::Scheme;
 
 void blade_transient(benchmark::State& state, SolutionSpace space, Scheme scheme, int modes,
-                     double step_deg) {
+                     double step_deg, AeroModel aero = AeroModel::kQuasiSteady) {
   bladesail::analysis::LoadedCase lc = bladesail::analysis::load_case(
       std::filesystem::path(BLADESAIL_SOURCE_DIR) / "studies/examples/h46_engage_linear.json");
   lc.rotor.hub.blades = 1;
+  lc.c.aero = aero;
   lc.solver.space = space;
   lc.solver.driver.scheme = scheme;
   lc.solver.modes = modes;
@@ -41,6 +43,13 @@ BENCHMARK_CAPTURE(blade_transient, modal_rk4_8modes_10deg, SolutionSpace::kModal
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(blade_transient, modal_swapping_newmark_16modes_5deg,
                   SolutionSpace::kModalSwapping, Scheme::kNewmark, 16, 5.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(blade_transient, leishman_beddoes_modal_rk4_8modes_10deg, SolutionSpace::kModal,
+                  Scheme::kRk4, 8, 10.0, AeroModel::kLeishmanBeddoes)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(blade_transient, leishman_beddoes_modal_swapping_newmark_16modes_5deg,
+                  SolutionSpace::kModalSwapping, Scheme::kNewmark, 16, 5.0,
+                  AeroModel::kLeishmanBeddoes)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(blade_transient, full_newmark_5deg, SolutionSpace::kFull, Scheme::kNewmark, 16,
                   5.0)

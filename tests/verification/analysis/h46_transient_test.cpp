@@ -45,6 +45,24 @@ TEST(H46Transient, FullSpaceAndModeSwappingAgreeWithinTwoPercent) {
   EXPECT_NEAR(swapped.max_up_tip_pct_R() / full.max_up_tip_pct_R(), 1.0, 0.02);
 }
 
+TEST(H46Transient, EveryBundledRotorRunsTheEngagement) {
+  // The first 8 s of the example (the sailing peaks come at 4-6 s) with each
+  // bundled rotor in place of the H-46: each completes, with a droop deflection
+  // between its static droop on the stop and the 30 %R the small-angle model allows.
+  for (const char* name : {"h46", "baseline", "h46_flap_damper", "h46_spoiler"}) {
+    analysis::LoadedCase lc = h46_example(8.0);
+    lc.rotor = rotor::load_rotor(testing::kRoot / "data/rotors" / (std::string(name) + ".json"));
+    lc.c.airfoil =
+        std::make_shared<const aero::Airfoil>(aero::load_airfoil(lc.rotor.blade.airfoil));
+    lc.solver.space = analysis::SolutionSpace::kModalSwapping;
+    const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
+    std::printf("%s: %s\n", name, r.one_line().c_str());
+    ASSERT_TRUE(r.ok) << name << ": " << r.failure;
+    EXPECT_GT(r.max_down_tip_pct_R(), 1.0) << name;
+    EXPECT_LT(r.max_down_tip_pct_R(), 30.0) << name;
+  }
+}
+
 TEST(H46Transient, StaticStartHoldsOnFineMeshes) {
   // The blade at rest on its droop stop: the static start must converge on a
   // fine mesh too (rounding keeps Newton's correction above 1e-10 relative
