@@ -95,7 +95,12 @@ double FeBladeSystem::event(int i, double, const Eigen::VectorXd& q, const Eigen
 
 bool FeBladeSystem::cross_event(int i, MotionState& s) {
   const bool impact = hub_.clearance(i, s.q) <= 0.0;
-  if (impact) hub_.count_impact(hub_.stop_id(i));
+  if (impact) {
+    const StopId id = hub_.stop_id(i);
+    const structure::RootDofs& root = case_.model.root_dofs();
+    const bool flap = id == StopId::kDroop || id == StopId::kFlap;
+    hub_.count_impact(i, s.v[*(flap ? root.flap_hinge : root.lag_hinge)]);
+  }
   return impact;
 }
 

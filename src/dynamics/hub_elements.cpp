@@ -80,7 +80,11 @@ double HubElements::clearance(int i, const Eigen::VectorXd& q) const {
   return 1.0;
 }
 
-void HubElements::count_impact(StopId id) {
+void HubElements::count_impact(int i, double rate) {
+  const StopId id = stop_id(i);
+  // Lower stops (droop, lag) are approached with a negative rate.
+  const bool lower = id == StopId::kDroop || id == StopId::kLag;
+  if ((lower ? -rate : rate) < kImpactRate) return;
   switch (id) {
     case StopId::kDroop:
       ++impacts_.droop;

@@ -40,7 +40,12 @@ class HubElements {
   bool engaged(StopId id) const;
   /// Clearance of stop i at q (1 if the stop is retracted: nothing to cross).
   double clearance(int i, const Eigen::VectorXd& q) const;
-  void count_impact(StopId id);
+  /// Counts an arrival on stop i at hinge rate `rate_rad_per_s` as an impact
+  /// if it approaches the stop at kImpactRate or faster: slower arrivals are a
+  /// blade settling back on a stop it rests on (mode swapping releases and
+  /// re-clamps a resting blade whenever the clamp reaction hovers about zero).
+  void count_impact(int i, double rate_rad_per_s);
+  static constexpr double kImpactRate = 0.01;  ///< rad/s (0.57 deg/s).
   /// Updates engagement for the rotor speed at t; true if any stop changed.
   bool update_engagement(double speed_fraction);
 

@@ -209,7 +209,9 @@ bool ModalBladeSystem::cross_event(int i, MotionState& s) {
   Eigen::VectorXd q, v;
   physical(s, q, v);
   if (hub_.clearance(i, q) > 0.0) return false;  // Leaving a spring stop.
-  hub_.count_impact(id);
+  const structure::RootDofs& root = case_.model.root_dofs();
+  const bool flap = id == StopId::kDroop || id == StopId::kFlap;
+  hub_.count_impact(i, v[*(flap ? root.flap_hinge : root.lag_hinge)]);
   if (swapping_ && (id == StopId::kDroop || id == StopId::kFlap) && !clamped_) {
     swap_to(i, s);
     // A blade that the stop would have to hold down bounces off at once: the
