@@ -1,5 +1,6 @@
 #include "dynamics/modal_basis.hpp"
 
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -9,6 +10,8 @@
 namespace bladesail::dynamics {
 
 namespace {
+
+constexpr int kEigenvalueGrid = 24;
 
 Eigen::VectorXd rigid_rotation(const structure::BladeModel& model, const std::optional<int>& hinge,
                                structure::DofKind kind) {
@@ -33,6 +36,14 @@ Eigen::VectorXd rigid_rotation(const structure::BladeModel& model, const std::op
 }
 
 }  // namespace
+
+double ModalSpace::max_stiffness_eigenvalue(double omega2) const {
+  const double x = omega2_step > 0.0 ? omega2 / omega2_step : 0.0;
+  const auto j = static_cast<std::size_t>(x);
+  if (j + 1 >= max_eigenvalue_grid.size()) return k0_max_eigenvalue + omega2 * k2_max_eigenvalue;
+  const double w = x - static_cast<double>(j);
+  return max_eigenvalue_grid[j] + w * (max_eigenvalue_grid[j + 1] - max_eigenvalue_grid[j]);
+}
 
 Eigen::VectorXd rigid_flap_rotation(const structure::BladeModel& model) {
   return rigid_rotation(model, model.root_dofs().flap_hinge, structure::DofKind::kFlap);
@@ -88,7 +99,8 @@ ModalSpace::RigidRow rigid_row(const structure::BladeModel& model, const Eigen::
 }
 
 ModalSpace project(const structure::BladeModel& model, structure::ModeSet set,
-                   const Eigen::VectorXd& u, const std::vector<AeroStation>& stations) {
+                   const Eigen::VectorXd& u, const std::vector<AeroStation>& stations,
+                   double omega2_step) {
   ModalSpace s;
   const Eigen::MatrixXd& phi = set.shapes;
   const Eigen::Index m = phi.cols();
@@ -97,6 +109,13 @@ ModalSpace project(const structure::BladeModel& model, structure::ModeSet set,
   s.k2 = phi.transpose() * (model.stiffness_per_omega2() * phi);
   s.k0 = 0.5 * (s.k0 + s.k0.transpose()).eval();
   s.k2 = 0.5 * (s.k2 + s.k2.transpose()).eval();
+  s.omega2_step = omega2_step;
+  for (int j = 0; j <= kEigenvalueGrid; ++j) {
+    s.max_eigenvalue_grid.push_back(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(
+                                        s.k0 + (j * omega2_step) * s.k2, Eigen::EigenvaluesOnly)
+                                        .eigenvalues()
+                                        .maxCoeff());
+  }
   s.k0_max_eigenvalue =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(s.k0).eigenvalues().maxCoeff();
   s.k2_max_eigenvalue =
@@ -160,14 +179,16 @@ ModalBasis build_modal_basis(const structure::BladeModel& model, double omega_re
           station_values(model, b.rigid_flap, b.stations[i].r_m);
     }
   }
+  // The step-limit grid covers 0 .. 1.5 Ω_ref (the Weyl bound beyond).
+  const double omega2_step = std::pow(1.5 * omega_ref, 2) / kEigenvalueGrid;
   const structure::RootCondition natural = structure::natural_root(model);
   b.hinged = project(model, structure::compute_modes(model, omega_ref, natural, modes),
-                     b.rigid_flap, b.stations);
+                     b.rigid_flap, b.stations, omega2_step);
   if (with_cantilevered && natural == structure::RootCondition::kHinged) {
     b.cantilevered = project(
         model,
         structure::compute_modes(model, omega_ref, structure::RootCondition::kCantilevered, modes),
-        b.rigid_flap, b.stations);
+        b.rigid_flap, b.stations, omega2_step);
     b.cantilevered->rigid =
         rigid_row(model, b.cantilevered->modes.shapes, b.rigid_flap, b.stations);
   }

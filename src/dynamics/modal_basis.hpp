@@ -26,6 +26,13 @@ struct ModalSpace {
   Eigen::MatrixXd k0, k2;      ///< Φᵀ K0 Φ, Φᵀ K2 Φ.
   Eigen::VectorXd k0_u, k2_u;  ///< Φᵀ K0 u, Φᵀ K2 u (stiffness of the stop offset).
   double k0_max_eigenvalue = 0.0, k2_max_eigenvalue = 0.0;  ///< For explicit step limits.
+  /// λmax(K0ₚ + Ω² K2ₚ) at Ω² = j·omega2_step (j = 0..): convex in Ω² (a
+  /// maximum of linear functions), so the chord between grid points bounds it
+  /// from above, far more tightly than the Weyl sum of the two maxima.
+  std::vector<double> max_eigenvalue_grid;
+  double omega2_step = 0.0;
+  /// An upper bound of λmax(K0ₚ + Ω² K2ₚ).
+  double max_stiffness_eigenvalue(double omega2) const;
   // Projections that make a modal force evaluation independent of the FE size:
   Eigen::VectorXd centrifugal, omega_dot;  ///< Φᵀ f_cf, Φᵀ f_Ω̇.
   Eigen::MatrixXd gravity;                 ///< Φᵀ ∂f_g/∂g (m × 3).

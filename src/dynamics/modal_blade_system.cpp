@@ -75,16 +75,19 @@ void ModalBladeSystem::modal_force(const Instant& at, const Eigen::VectorXd& p,
                                    HingeTangent* tangent) const {
   const ModalSpace& sp = space();
   const double omega = at.omega_rad_per_s, w2 = omega * omega, beta_s = offset();
-  out = -(sp.k0 * p) - w2 * (sp.k2 * p) + w2 * sp.centrifugal +
-        at.omega_dot_rad_per_s2 * sp.omega_dot + sp.gravity * at.gravity_blade;
+  // Written as in-place products: no allocation per evaluation.
+  out = w2 * sp.centrifugal + at.omega_dot_rad_per_s2 * sp.omega_dot;
+  out.noalias() += sp.gravity * at.gravity_blade;
+  out.noalias() -= sp.k0 * p;
+  out.noalias() -= w2 * (sp.k2 * p);
   if (clamped_) out -= beta_s * (sp.k0_u + w2 * sp.k2_u);
   // Coriolis: Ω Σ_k ṗ_k (A_k p + β_s b_k + c_k).
-  Eigen::VectorXd coriolis = sp.coriolis_c * pd;
-  if (clamped_) coriolis += beta_s * (sp.coriolis_b * pd);
+  coriolis_.noalias() = sp.coriolis_c * pd;
+  if (clamped_) coriolis_.noalias() += beta_s * (sp.coriolis_b * pd);
   for (Eigen::Index k = 0; k < pd.size(); ++k) {
-    coriolis += pd[k] * (sp.coriolis_a[static_cast<std::size_t>(k)] * p);
+    coriolis_.noalias() += pd[k] * (sp.coriolis_a[static_cast<std::size_t>(k)] * p);
   }
-  out += omega * coriolis;
+  out += omega * coriolis_;
   if (case_.has_aero() && !motion_.empty()) {
     station_motion(p, pd);
     loads_.aero_loads(at, motion_, station_loads_);
@@ -95,7 +98,7 @@ void ModalBladeSystem::modal_force(const Instant& at, const Eigen::VectorXd& p,
       load_values_[j + 1] = station_loads_[i].lag_N_per_m;
       load_values_[j + 2] = station_loads_[i].torsion_N_m_per_m;
     }
-    out += sp.station_loads * load_values_;
+    out.noalias() += sp.station_loads * load_values_;
   }
   // Hinge elements act on the hinge dofs only: set those entries, project back.
   const structure::RootDofs& root = case_.model.root_dofs();
@@ -109,9 +112,9 @@ void ModalBladeSystem::modal_force(const Instant& at, const Eigen::VectorXd& p,
 
 void ModalBladeSystem::station_motion(const Eigen::VectorXd& p, const Eigen::VectorXd& pd) const {
   const ModalSpace& sp = space();
-  station_values_ = sp.station_rows * p;
+  station_values_.noalias() = sp.station_rows * p;
   if (clamped_) station_values_ += offset() * basis_.rigid_station;
-  station_rates_ = sp.station_rows * pd;
+  station_rates_.noalias() = sp.station_rows * pd;
   for (std::size_t i = 0; i < motion_.size(); ++i) {
     const auto v = station_values_.segment<5>(5 * static_cast<Eigen::Index>(i));
     const auto r = station_rates_.segment<5>(5 * static_cast<Eigen::Index>(i));
@@ -251,12 +254,18 @@ bool ModalBladeSystem::begin_step(MotionState& s) {
 double ModalBladeSystem::max_frequency(const MotionState& s) const {
   const ModalSpace& sp = space();
   const double omega = rotor_speed_at(case_, s.t).omega_rad_per_s;
-  double lambda = sp.k0_max_eigenvalue + omega * omega * sp.k2_max_eigenvalue;
+  double lambda = sp.max_stiffness_eigenvalue(omega * omega);
   const structure::RootDofs& root = case_.model.root_dofs();
+  // Only a stop in contact at the step's start stiffens it: a contact that
+  // begins within the step ends the step there (event location), so no
+  // accepted step integrates a spring it did not start on.
+  for (const auto& dof : {root.flap_hinge, root.lag_hinge}) {
+    if (dof) q_[*dof] = hinge_state(*dof, s.q, s.v).angle_rad;
+  }
   for (int i = 0; i < hub_.stop_count(); ++i) {
     const bool flap = hub_.stop_id(i) == StopId::kDroop || hub_.stop_id(i) == StopId::kFlap;
     const auto& dof = flap ? root.flap_hinge : root.lag_hinge;
-    if (dof && !(flap && clamped_)) {
+    if (dof && !(flap && clamped_) && hub_.clearance(i, q_) <= 0.0) {
       lambda += hub_.stop(i).stiffness_N_m_per_rad * sp.modes.shapes.row(*dof).squaredNorm();
     }
   }

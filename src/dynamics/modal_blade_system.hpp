@@ -46,7 +46,8 @@ class ModalBladeSystem : public BladeSystem {
   /// Into the hinged set, or with mode swapping into the cantilevered set if
   /// the blade rests on its droop (flap) stop and the stop pushes.
   void enter(MotionState& s) override;
-  /// √(λmax(K0ₚ) + Ω² λmax(K2ₚ) + Σ k_stop |φ_hinge|²): a bound by Weyl's inequality.
+  /// √(λmax(K0ₚ + Ω²K2ₚ) + Σ k_stop |φ_hinge|²) over the stops in contact
+  /// (a bound by Weyl's inequality; ModalSpace::max_stiffness_eigenvalue).
   double max_frequency(const MotionState& s) const override;
 
   BladeSample sample(const MotionState& s) const override;
@@ -91,7 +92,7 @@ class ModalBladeSystem : public BladeSystem {
   mutable Eigen::VectorXd q_, v_, f_;          // Full-space scratch (hinge dofs only).
   mutable std::vector<StationMotion> motion_;  // Per aerodynamic station.
   mutable std::vector<structure::SectionLoad> station_loads_;
-  mutable Eigen::VectorXd station_values_, station_rates_, load_values_;
+  mutable Eigen::VectorXd station_values_, station_rates_, load_values_, coriolis_;
 };
 
 }  // namespace bladesail::dynamics
