@@ -13,6 +13,7 @@ namespace bladesail::aero {
 using nlohmann::json;
 
 double wrap_angle(double rad) {
+  if (rad > -units::kPi && rad <= units::kPi) return rad;  // already wrapped: exact
   constexpr double kTwoPi = 2.0 * units::kPi;
   double a = std::fmod(rad + units::kPi, kTwoPi);
   if (a < 0.0) a += kTwoPi;
@@ -52,6 +53,52 @@ AirfoilTable::AirfoilTable(std::vector<double> alpha_deg, std::vector<double> cl
       std::abs(cm_.front() - cm_.back()) > kTol) {
     fail("cl, cd and cm must be equal at -180 and 180 deg (the table is periodic)");
   }
+  build_index();
+}
+
+void AirfoilTable::build_index() {
+  const std::size_t n = alpha_deg_.size();
+  segments_.resize(n - 1);
+  double narrowest = 360.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double width = alpha_deg_[i + 1] - alpha_deg_[i];
+    segments_[i] = {
+        alpha_deg_[i],       1.0 / width,        cl_[i], cd_[i], cm_[i], cl_[i + 1] - cl_[i],
+        cd_[i + 1] - cd_[i], cm_[i + 1] - cm_[i]};
+    narrowest = std::min(narrowest, width);
+  }
+  // Cells no wider than the narrowest segment (capped for pathological tables:
+  // the look-up then walks a few segments, still exact).
+  const double cells = std::clamp(std::ceil(360.0 / narrowest), 1.0, 65536.0);
+  cells_per_deg_ = cells / 360.0;
+  cell_segment_.resize(static_cast<std::size_t>(cells));
+  std::size_t i = 0;
+  for (std::size_t c = 0; c < cell_segment_.size(); ++c) {
+    const double left = -180.0 + static_cast<double>(c) / cells_per_deg_;
+    while (i + 1 < n - 1 && alpha_deg_[i + 1] <= left) ++i;
+    cell_segment_[c] = static_cast<std::uint32_t>(i);
+  }
+}
+
+AirfoilTable::Bracket AirfoilTable::bracket_deg(double a) const {
+  // Guess from the cell, then step to the last node <= a: the segment a binary
+  // search finds. t uses the precomputed 1/width (equal to the division up to
+  // rounding; exact at the nodes, where t = 0).
+  double cell = (a + 180.0) * cells_per_deg_;
+  const double last = static_cast<double>(cell_segment_.size() - 1);
+  if (!(cell >= 0.0)) cell = 0.0;  // also NaN: the interpolation then yields NaN
+  if (cell > last) cell = last;
+  std::size_t i = cell_segment_[static_cast<std::size_t>(static_cast<int>(cell))];
+  const std::size_t last_segment = segments_.size() - 1;
+  while (i < last_segment && segments_[i + 1].alpha_deg <= a) ++i;
+  while (i > 0 && segments_[i].alpha_deg > a) --i;
+  const Segment& s = segments_[i];
+  return {i, (a - s.alpha_deg) * s.per_deg};
+}
+
+Coefficients AirfoilTable::at(const Bracket& b) const {
+  const Segment& s = segments_[b.i];
+  return {s.cl + b.t * s.dcl, s.cd + b.t * s.dcd, s.cm + b.t * s.dcm};
 }
 
 AirfoilTable AirfoilTable::read_csv(const std::filesystem::path& file) {
@@ -61,17 +108,7 @@ AirfoilTable AirfoilTable::read_csv(const std::filesystem::path& file) {
 }
 
 Coefficients AirfoilTable::at(double alpha_rad) const {
-  const double a = wrap_angle(alpha_rad) * units::kRadToDeg;
-  // Segment i with alpha_deg_[i] <= a <= alpha_deg_[i+1]; the table spans the circle.
-  auto it = std::upper_bound(alpha_deg_.begin(), alpha_deg_.end(), a);
-  std::size_t i =
-      it == alpha_deg_.begin() ? 0 : static_cast<std::size_t>(it - alpha_deg_.begin()) - 1;
-  i = std::min(i, alpha_deg_.size() - 2);
-  const double t = (a - alpha_deg_[i]) / (alpha_deg_[i + 1] - alpha_deg_[i]);
-  auto mix = [&](const std::vector<double>& y) {
-    return t == 0.0 ? y[i] : y[i] + t * (y[i + 1] - y[i]);
-  };
-  return {mix(cl_), mix(cd_), mix(cm_)};
+  return at(bracket_deg(wrap_angle(alpha_rad) * units::kRadToDeg));
 }
 
 namespace {
@@ -105,6 +142,7 @@ double fit_cn_alpha(const AirfoilTable& t, double alpha0) {
 Airfoil::Airfoil(std::string name, AirfoilTable clean, std::optional<AirfoilTable> spoiler,
                  LbConstants lb, bool fit_cn_alpha_flag, bool fit_alpha0_flag)
     : name_(std::move(name)), clean_(std::move(clean)), spoiler_(std::move(spoiler)), lb_(lb) {
+  spoiler_same_nodes_ = spoiler_ && spoiler_->alpha_deg() == clean_.alpha_deg();
   if (fit_alpha0_flag) lb_.alpha0_rad = fit_alpha0(clean_);
   if (fit_cn_alpha_flag) lb_.cn_alpha_per_rad = fit_cn_alpha(clean_, lb_.alpha0_rad);
   if (!(lb_.cn_alpha_per_rad > 0.0)) {
@@ -114,10 +152,11 @@ Airfoil::Airfoil(std::string name, AirfoilTable clean, std::optional<AirfoilTabl
 }
 
 Coefficients Airfoil::at(double alpha_rad, double spoiler_fraction) const {
-  const Coefficients c = clean_.at(alpha_rad);
+  const AirfoilTable::Bracket b = clean_.bracket_deg(wrap_angle(alpha_rad) * units::kRadToDeg);
+  const Coefficients c = clean_.at(b);
   const double s = std::clamp(spoiler_fraction, 0.0, 1.0);
   if (!spoiler_ || s == 0.0) return c;
-  const Coefficients d = spoiler_->at(alpha_rad);
+  const Coefficients d = spoiler_same_nodes_ ? spoiler_->at(b) : spoiler_->at(alpha_rad);
   return {c.cl + s * (d.cl - c.cl), c.cd + s * (d.cd - c.cd), c.cm + s * (d.cm - c.cm)};
 }
 

@@ -15,6 +15,8 @@
 //    fraction; s = 0 returns the clean values bit for bit.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -48,8 +50,28 @@ class AirfoilTable {
   const std::vector<double>& alpha_deg() const { return alpha_deg_; }
   bool empty() const { return alpha_deg_.empty(); }
 
+  /// Segment i (nodes i, i + 1) and weight t of an angle in degrees: i is the
+  /// last node at or below the angle, at most the last segment. O(1): a
+  /// uniform cell index gives the segment to within a step.
+  struct Bracket {
+    std::size_t i = 0;
+    double t = 0.0;
+  };
+  Bracket bracket_deg(double alpha_deg) const;
+  Coefficients at(const Bracket& b) const;  ///< Linear interpolation in segment b.i.
+
  private:
+  /// One segment with its differences precomputed (one cache line).
+  struct Segment {
+    double alpha_deg, per_deg;  ///< Left node and 1 / width.
+    double cl, cd, cm, dcl, dcd, dcm;
+  };
+  void build_index();
+
   std::vector<double> alpha_deg_, cl_, cd_, cm_;
+  std::vector<Segment> segments_;
+  std::vector<std::uint32_t> cell_segment_;  ///< Segment holding the left end of each cell.
+  double cells_per_deg_ = 0.0;
 };
 
 /// Leishman–Beddoes constants (time constants in semichords, s = 2Ut/c).
@@ -90,6 +112,7 @@ class Airfoil {
   std::string name_;
   AirfoilTable clean_;
   std::optional<AirfoilTable> spoiler_;
+  bool spoiler_same_nodes_ = false;  ///< One bracket serves both tables.
   LbConstants lb_;
 };
 

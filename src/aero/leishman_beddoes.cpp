@@ -60,15 +60,20 @@ double LeishmanBeddoesModel::rate(const SectionFlow& f, const SectionGeometry& g
 }
 
 double LeishmanBeddoesModel::alpha_lag(const SectionFlow& f) const {
-  // Bounded (±90°) and continuous through reverse flow, so the lag states never
-  // see the ±180° wrap; equal to α in forward flow, where LB is used.
-  return std::atan2(f.w_34, std::abs(f.u_chord));
+  // atan2(w_34, |u|): bounded (±90°) and continuous through reverse flow, so the
+  // lag states never see the ±180° wrap; equal to α in forward flow, where LB is
+  // used. From α itself (no second atan2): in reverse flow it is ±π − α.
+  const double a = f.alpha_rad;
+  return std::signbit(f.u_chord) ? std::copysign(units::kPi, a) - a : a;
 }
 
 double LeishmanBeddoesModel::separation_point(double alpha_rad, double spoiler) const {
-  const LbConstants& c = airfoil_->lb();
   const double a = wrap_angle(alpha_rad);
-  const double cn = airfoil_->at(a, spoiler).cn(a);
+  return separation_from_cn(airfoil_->at(a, spoiler).cn(a), a);
+}
+
+double LeishmanBeddoesModel::separation_from_cn(double cn, double a) const {
+  const LbConstants& c = airfoil_->lb();
   const double lin = c.cn_alpha_per_rad * (a - c.alpha0_rad);
   if (std::abs(lin) < 1e-9) return 1.0;
   const double r = cn / lin;
@@ -89,7 +94,8 @@ double LeishmanBeddoesModel::unsteady_weight(const SectionFlow& f) const {
 
 LeishmanBeddoesModel::State LeishmanBeddoesModel::initial_state(const SectionKinematics& k,
                                                                 const SectionGeometry& g) const {
-  const SectionFlow f = section_flow(k, g);
+  FlowTrig trig;
+  const SectionFlow f = section_flow(k, g, trig);
   const Indicial ind = indicial(f.mach);
   const LbConstants& c = airfoil_->lb();
   const double al = alpha_lag(f);
@@ -102,7 +108,13 @@ LeishmanBeddoesModel::State LeishmanBeddoesModel::initial_state(const SectionKin
 LeishmanBeddoesModel::State LeishmanBeddoesModel::derivatives(const State& x,
                                                               const SectionKinematics& k,
                                                               const SectionGeometry& g) const {
-  const SectionFlow f = section_flow(k, g);
+  FlowTrig trig;
+  return derivatives(x, section_flow(k, g, trig), k, g);
+}
+
+LeishmanBeddoesModel::State LeishmanBeddoesModel::derivatives(const State& x, const SectionFlow& f,
+                                                              const SectionKinematics& k,
+                                                              const SectionGeometry& g) const {
   const LbConstants& c = airfoil_->lb();
   const Indicial ind = indicial(f.mach);
   const double r = rate(f, g);
@@ -124,11 +136,14 @@ LeishmanBeddoesModel::State LeishmanBeddoesModel::derivatives(const State& x,
   dx[3] = r * (f_target - x[3]) / t_f;
   // Vortex lift: accumulates the change of the lost circulatory lift while the
   // vortex is being fed (LE separation onset until it leaves the chord), decays always.
-  const double cn_c_dot = c.cn_alpha_per_rad * (direct * al_dot + dx[0] + dx[1]);
-  const double cv_dot = cn_c_dot * (1.0 - kirchhoff(x[3])) - cn_c * kirchhoff_slope(x[3]) * dx[3];
   const bool feeding = stalled && tau < c.t_vl;
+  double cv_dot = 0.0;
+  if (feeding) {
+    const double cn_c_dot = c.cn_alpha_per_rad * (direct * al_dot + dx[0] + dx[1]);
+    cv_dot = cn_c_dot * (1.0 - kirchhoff(x[3])) - cn_c * kirchhoff_slope(x[3]) * dx[3];
+  }
   const double t_v = tau < c.t_vl ? c.t_v : 0.5 * c.t_v;
-  dx[4] = (feeding ? cv_dot : 0.0) - r * x[4] / t_v;
+  dx[4] = cv_dot - r * x[4] / t_v;
   // Vortex clock: runs while separated at the leading edge, relaxes to 0 after.
   // (held once the vortex is long gone, so the state stays bounded in deep stall).
   dx[5] = stalled ? (tau < 3.0 * c.t_vl ? r : 0.0) : -r * tau;
@@ -139,26 +154,40 @@ StaticPart LeishmanBeddoesModel::unsteady_part(const State& x, const SectionFlow
                                                double spoiler) const {
   const LbConstants& c = airfoil_->lb();
   const Indicial ind = indicial(f.mach);
+  // One look-up and one sincos serve the table coefficients and f(α_E) (α_E is
+  // a lagged copy of the bounded α_lag, so the wrap is the identity: the
+  // separation point then sees exactly the angle and cn used here).
   const double alpha_e = (1.0 - ind.a1 - ind.a2) * alpha_lag(f) + x[0] + x[1];
-  const double f_dyn = std::clamp(x[3], 0.0, 1.0);
-  const double f_static = separation_point(alpha_e, spoiler);
   const Coefficients t = airfoil_->at(alpha_e, spoiler);
+  const double ca = std::cos(alpha_e), sa = std::sin(alpha_e);
+  const double cn_table = t.cl * ca + t.cd * sa, cc_table = t.cl * sa - t.cd * ca;
+  const double f_dyn = std::clamp(x[3], 0.0, 1.0);
+  const double f_static = separation_from_cn(cn_table, wrap_angle(alpha_e));
+  const double r_dyn = std::sqrt(f_dyn), r_static = std::sqrt(f_static);
   const double lin = c.cn_alpha_per_rad * (alpha_e - c.alpha0_rad);
   // Table value + (dynamic − static) Kirchhoff correction: exact static round trip.
-  const double cn_f = t.cn(alpha_e) + lin * (kirchhoff(f_dyn) - kirchhoff(f_static));
-  const double cc =
-      t.cc(alpha_e) + c.eta * lin * std::sin(alpha_e) * (std::sqrt(f_dyn) - std::sqrt(f_static));
+  auto kirchhoff_r = [](double r) { return 0.25 * (1.0 + r) * (1.0 + r); };
+  const double cn_f = cn_table + lin * (kirchhoff_r(r_dyn) - kirchhoff_r(r_static));
+  const double cc = cc_table + c.eta * lin * sa * (r_dyn - r_static);
   // Centre of pressure: LB's law x_cp(f) = k0 + k1(1 − f) + k2 sin(πf²) applied as
   // table + (dynamic − static) moment, so it reduces to the table when f'' = f(α_E).
   auto arm = [&c](double fs) {
     return c.k0 + c.k1 * (1.0 - fs) + c.k2 * std::sin(units::kPi * fs * fs);
   };
-  const double tau_ratio = std::clamp(x[5] / c.t_vl, 0.0, 1.0);
-  const double x_vortex = 0.2 * (1.0 - std::cos(units::kPi * tau_ratio));
+  const double arm_static = arm(f_static);
+  const double arm_dyn = f_dyn == f_static ? arm_static : arm(f_dyn);
   StaticPart p;
   p.cn = cn_f + x[4];
   p.cc = cc;
-  p.cm = t.cm + cn_f * arm(f_dyn) - t.cn(alpha_e) * arm(f_static) - x_vortex * x[4];
+  p.cm = t.cm + cn_f * arm_dyn - cn_table * arm_static;
+  if (x[4] != 0.0) {
+    // Vortex centre of pressure travels 0 → 0.4 c; the ends are exact without a cos.
+    const double tau_ratio = std::clamp(x[5] / c.t_vl, 0.0, 1.0);
+    const double x_vortex = tau_ratio == 0.0   ? 0.0
+                            : tau_ratio == 1.0 ? 0.4
+                                               : 0.2 * (1.0 - std::cos(units::kPi * tau_ratio));
+    p.cm -= x_vortex * x[4];
+  }
   return p;
 }
 
@@ -199,8 +228,24 @@ ApparentMass LeishmanBeddoesModel::noncirculatory(const SectionFlow& f, const Se
 
 SectionLoads LeishmanBeddoesModel::loads(const State& x, const SectionKinematics& k,
                                          const SectionGeometry& g) const {
-  const SectionFlow f = section_flow(k, g);
-  const StaticPart qs = qs_.static_part(f, k.spoiler_fraction);
+  FlowTrig trig;
+  const SectionFlow f = section_flow(k, g, trig);
+  return loads(x, f, trig, k, g);
+}
+
+SectionLoads LeishmanBeddoesModel::loads_and_derivatives(const State& x, const SectionKinematics& k,
+                                                         const SectionGeometry& g,
+                                                         State& dx) const {
+  FlowTrig trig;
+  const SectionFlow f = section_flow(k, g, trig);
+  dx = derivatives(x, f, k, g);
+  return loads(x, f, trig, k, g);
+}
+
+SectionLoads LeishmanBeddoesModel::loads(const State& x, const SectionFlow& f, const FlowTrig& trig,
+                                         const SectionKinematics& k,
+                                         const SectionGeometry& g) const {
+  const StaticPart qs = qs_.static_part(f, trig, k.spoiler_fraction);
   const double w = unsteady_weight(f);
   StaticPart p = qs;
   if (w > 0.0) {
@@ -210,7 +255,7 @@ SectionLoads LeishmanBeddoesModel::loads(const State& x, const SectionKinematics
     p.cm = qs.cm + w * (lb.cm - qs.cm);
   }
   const ApparentMass nc = options_.noncirculatory ? noncirculatory(f, k, g) : ApparentMass{};
-  SectionLoads out = assemble_loads(p, f, k, g, nc);
+  SectionLoads out = assemble_loads(p, f, trig, k, g, nc);
   out.unsteady_weight = w;
   return out;
 }

@@ -64,6 +64,10 @@ class LeishmanBeddoesModel {
   /// dx/dt for the given states and kinematics.
   State derivatives(const State& x, const SectionKinematics& k, const SectionGeometry& g) const;
   SectionLoads loads(const State& x, const SectionKinematics& k, const SectionGeometry& g) const;
+  /// loads() and derivatives() in one call (the flow is computed once); the
+  /// same values as the two separate calls, bit for bit.
+  SectionLoads loads_and_derivatives(const State& x, const SectionKinematics& k,
+                                     const SectionGeometry& g, State& dx) const;
 
   /// Separation point f(α) from the clean/blended table (exact Kirchhoff inverse, 0..1).
   double separation_point(double alpha_rad, double spoiler_fraction) const;
@@ -81,6 +85,12 @@ class LeishmanBeddoesModel {
   double rate(const SectionFlow& f, const SectionGeometry& g) const;  ///< ds/dt, 1/s.
   StaticPart unsteady_part(const State& x, const SectionFlow& f, double spoiler) const;
   double alpha_lag(const SectionFlow& f) const;
+  /// Separation point from the table's cn at a wrapped angle α (Kirchhoff inverse).
+  double separation_from_cn(double cn, double alpha_rad) const;
+  State derivatives(const State& x, const SectionFlow& f, const SectionKinematics& k,
+                    const SectionGeometry& g) const;
+  SectionLoads loads(const State& x, const SectionFlow& f, const FlowTrig& trig,
+                     const SectionKinematics& k, const SectionGeometry& g) const;
   /// 0 at M <= mach_incompressible .. 1 at M >= mach_compressible (C¹).
   double compressibility_weight(double mach) const;
   /// Apparent mass (incompressible) blended with the compressible impulsive terms.

@@ -10,11 +10,19 @@ StaticPart QuasiSteadyModel::static_part(const SectionFlow& f, double spoiler_fr
   return {c.cn(f.alpha_rad), c.cc(f.alpha_rad), c.cm};
 }
 
+StaticPart QuasiSteadyModel::static_part(const SectionFlow& f, const FlowTrig& trig,
+                                         double spoiler_fraction) const {
+  const Coefficients c = airfoil_->at(f.alpha_rad, spoiler_fraction);
+  const double ca = trig.cos_alpha, sa = trig.sin_alpha;
+  return {c.cl * ca + c.cd * sa, c.cl * sa - c.cd * ca, c.cm};
+}
+
 SectionLoads QuasiSteadyModel::loads(const State&, const SectionKinematics& k,
                                      const SectionGeometry& g) const {
-  const SectionFlow f = section_flow(k, g);
+  FlowTrig trig;
+  const SectionFlow f = section_flow(k, g, trig);
   const ApparentMass nc = options_.noncirculatory ? apparent_mass(f, k, g) : ApparentMass{};
-  return assemble_loads(static_part(f, k.spoiler_fraction), f, k, g, nc);
+  return assemble_loads(static_part(f, trig, k.spoiler_fraction), f, trig, k, g, nc);
 }
 
 }  // namespace bladesail::aero

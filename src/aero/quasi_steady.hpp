@@ -34,8 +34,16 @@ class QuasiSteadyModel {
   }
   SectionLoads loads(const State& state, const SectionKinematics& k,
                      const SectionGeometry& g) const;
+  /// Loads and (empty) state derivatives in one call, as LeishmanBeddoesModel.
+  SectionLoads loads_and_derivatives(const State& state, const SectionKinematics& k,
+                                     const SectionGeometry& g, State& dx) const {
+    (void)dx;
+    return loads(state, k, g);
+  }
   /// The static part alone (table values at the circulation point).
   StaticPart static_part(const SectionFlow& f, double spoiler_fraction) const;
+  /// The same, resolving cn/cc with the cosines of `trig` (no trigonometric call).
+  StaticPart static_part(const SectionFlow& f, const FlowTrig& trig, double spoiler_fraction) const;
 
   const Airfoil& airfoil() const { return *airfoil_; }
 

@@ -63,6 +63,20 @@ struct SectionFlow {
 
 SectionFlow section_flow(const SectionKinematics& k, const SectionGeometry& g);
 
+/// Direction cosines that the force resolution reuses, so that one evaluation
+/// costs one sincos (θ) and one atan2 (α) and no other trigonometric call.
+struct FlowTrig {
+  double cos_theta = 1.0, sin_theta = 0.0;  ///< Of k.theta_rad.
+  /// Of SectionFlow::alpha_rad, from the normalized (u_chord, w_34); (±1, 0) at
+  /// zero velocity, as cos/sin of atan2(±0, ±0).
+  double cos_alpha = 1.0, sin_alpha = 0.0;
+};
+
+/// The hot-path form of section_flow: the same values (up to rounding) of
+/// every field the loads use, plus `trig`. The diagnostics alpha_ref_rad and
+/// skew_rad (one atan2 each, used by no load) are NOT computed: they are NaN.
+SectionFlow section_flow(const SectionKinematics& k, const SectionGeometry& g, FlowTrig& trig);
+
 /// Loads per unit span and the coefficients behind them.
 struct SectionLoads {
   double normal_N_per_m = 0.0;    ///< ⊥ chord, towards the upper surface.
@@ -96,6 +110,10 @@ struct ApparentMass {
 /// along the total relative velocity with magnitude ½ρ c cd |U|².
 SectionLoads assemble_loads(const StaticPart& s, const SectionFlow& f, const SectionKinematics& k,
                             const SectionGeometry& g, const ApparentMass& nc);
+/// The same with the cosines of the hot-path section_flow (no trigonometric call).
+SectionLoads assemble_loads(const StaticPart& s, const SectionFlow& f, const FlowTrig& trig,
+                            const SectionKinematics& k, const SectionGeometry& g,
+                            const ApparentMass& nc);
 
 /// Theodorsen's incompressible apparent-mass loads.
 ApparentMass apparent_mass(const SectionFlow& f, const SectionKinematics& k,

@@ -23,13 +23,42 @@ struct Bracket {
   double t = 0.0;
 };
 
-Bracket bracket(const std::vector<double>& a, double v) {
+/// `nodes_per_m` > 0 (equally spaced axis): the segment is guessed from it and
+/// corrected by at most a step or two, so the segment is the binary search's.
+/// `per_segment`: 1 / length of each segment (t equals the division up to
+/// rounding, and is exact at the nodes).
+Bracket bracket(const std::vector<double>& a, double v, double nodes_per_m,
+                const std::vector<double>& per_segment) {
   if (a.size() == 1) return {0, 0.0};
   if (v <= a.front()) return {0, 0.0};
   if (v >= a.back()) return {a.size() - 2, 1.0};
-  const auto it = std::upper_bound(a.begin(), a.end(), v);
-  const std::size_t i = static_cast<std::size_t>(it - a.begin()) - 1;
-  return {i, (v - a[i]) / (a[i + 1] - a[i])};
+  std::size_t i = 0;
+  if (nodes_per_m > 0.0) {  // front < v < back here: the guess is finite and >= 0
+    const std::size_t last = a.size() - 2;
+    i = std::min(static_cast<std::size_t>((v - a.front()) * nodes_per_m), last);
+    while (i < last && a[i + 1] <= v) ++i;
+    while (i > 0 && a[i] > v) --i;
+  } else {
+    const auto it = std::upper_bound(a.begin(), a.end(), v);
+    i = static_cast<std::size_t>(it - a.begin()) - 1;
+  }
+  return {i, (v - a[i]) * per_segment[i]};
+}
+
+std::vector<double> per_segment(const std::vector<double>& a) {
+  std::vector<double> out(a.size() > 1 ? a.size() - 1 : 0);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = 1.0 / (a[i + 1] - a[i]);
+  return out;
+}
+
+/// Nodes per metre if the axis is equally spaced (to 1e-9 of a step), else 0.
+double nodes_per_m(const std::vector<double>& a) {
+  if (a.size() < 3) return 0.0;
+  const double step = (a.back() - a.front()) / static_cast<double>(a.size() - 1);
+  for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+    if (std::abs(a[i + 1] - a[i] - step) > 1e-9 * step) return 0.0;
+  }
+  return 1.0 / step;
 }
 
 double wrap_deg(double d) {
@@ -54,6 +83,8 @@ AirwakeGrid::AirwakeGrid(std::vector<double> x, std::vector<double> y, std::vect
     : x_(std::move(x)), y_(std::move(y)), z_(std::move(z)), values_(std::move(values)) {
   assert(!x_.empty() && !y_.empty() && !z_.empty());
   assert(values_.size() == x_.size() * y_.size() * z_.size());
+  nodes_per_m_ = {nodes_per_m(x_), nodes_per_m(y_), nodes_per_m(z_)};
+  per_segment_ = {per_segment(x_), per_segment(y_), per_segment(z_)};
 }
 
 bool AirwakeGrid::contains(const Eigen::Vector3d& p) const {
@@ -63,8 +94,9 @@ bool AirwakeGrid::contains(const Eigen::Vector3d& p) const {
   return in(x_, p.x()) && in(y_, p.y()) && in(z_, p.z());
 }
 
-AirwakeGrid::Sample AirwakeGrid::sample(const Eigen::Vector3d& p, OutOfGrid mode,
-                                        const std::string& label) const {
+template <std::size_t Count>
+std::array<double, Count> AirwakeGrid::interpolate(const Eigen::Vector3d& p, OutOfGrid mode,
+                                                   const std::string& label) const {
   if (mode == OutOfGrid::kError && !contains(p)) {
     throw InputError(label, "",
                      "point (" + fmt(p.x()) + ", " + fmt(p.y()) + ", " + fmt(p.z()) +
@@ -73,13 +105,15 @@ AirwakeGrid::Sample AirwakeGrid::sample(const Eigen::Vector3d& p, OutOfGrid mode
                          ", " + fmt(y_.back()) + "], z [" + fmt(z_.front()) + ", " +
                          fmt(z_.back()) + "] (out_of_grid = \"error\")");
   }
-  const Bracket bx = bracket(x_, p.x()), by = bracket(y_, p.y()), bz = bracket(z_, p.z());
+  const Bracket bx = bracket(x_, p.x(), nodes_per_m_[0], per_segment_[0]);
+  const Bracket by = bracket(y_, p.y(), nodes_per_m_[1], per_segment_[1]);
+  const Bracket bz = bracket(z_, p.z(), nodes_per_m_[2], per_segment_[2]);
   const std::size_t nx = x_.size(), ny = y_.size();
   const std::size_t dx = nx > 1 ? 1 : 0, dy = ny > 1 ? nx : 0, dz = z_.size() > 1 ? nx * ny : 0;
   const std::size_t base = (bz.i * ny + by.i) * nx + bx.i;
   // (1 − t)a + t b is exact at both ends, so nodes are reproduced exactly.
-  std::array<double, 6> out{};
-  for (std::size_t c = 0; c < 6; ++c) {
+  std::array<double, Count> out{};
+  for (std::size_t c = 0; c < Count; ++c) {
     auto lerp = [](double a, double b, double t) { return (1.0 - t) * a + t * b; };
     const double v00 = lerp(values_[base][c], values_[base + dx][c], bx.t);
     const double v10 = lerp(values_[base + dy][c], values_[base + dy + dx][c], bx.t);
@@ -87,7 +121,19 @@ AirwakeGrid::Sample AirwakeGrid::sample(const Eigen::Vector3d& p, OutOfGrid mode
     const double v11 = lerp(values_[base + dz + dy][c], values_[base + dz + dy + dx][c], bx.t);
     out[c] = lerp(lerp(v00, v10, by.t), lerp(v01, v11, by.t), bz.t);
   }
+  return out;
+}
+
+AirwakeGrid::Sample AirwakeGrid::sample(const Eigen::Vector3d& p, OutOfGrid mode,
+                                        const std::string& label) const {
+  const std::array<double, 6> out = interpolate<6>(p, mode, label);
   return {Eigen::Vector3d(out[0], out[1], out[2]), Eigen::Vector3d(out[3], out[4], out[5])};
+}
+
+Eigen::Vector3d AirwakeGrid::sample_velocity(const Eigen::Vector3d& p, OutOfGrid mode,
+                                             const std::string& label) const {
+  const std::array<double, 3> out = interpolate<3>(p, mode, label);
+  return {out[0], out[1], out[2]};
 }
 
 bool AirwakeGrid::same_nodes(const AirwakeGrid& o) const {

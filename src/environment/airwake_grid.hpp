@@ -62,6 +62,9 @@ class AirwakeGrid {
   /// Interpolated values at the point p (ship frame, m). `label` names the
   /// data in the error thrown for a point outside the grid with kError.
   Sample sample(const Eigen::Vector3d& p, OutOfGrid mode, const std::string& label) const;
+  /// sample(p, mode, label).velocity_over_V alone (bit for bit), half the work.
+  Eigen::Vector3d sample_velocity(const Eigen::Vector3d& p, OutOfGrid mode,
+                                  const std::string& label) const;
   bool contains(const Eigen::Vector3d& p) const;
   bool same_nodes(const AirwakeGrid& other) const;
   /// (1 − w)·a + w·b node by node; the grids must have the same nodes.
@@ -76,8 +79,17 @@ class AirwakeGrid {
   }
 
  private:
+  /// Interpolates the first `Count` node values at p (after the out-of-grid check).
+  template <std::size_t Count>
+  std::array<double, Count> interpolate(const Eigen::Vector3d& p, OutOfGrid mode,
+                                        const std::string& label) const;
+
   std::vector<double> x_, y_, z_;
   std::vector<NodeValues> values_;
+  /// Nodes per metre of each equally spaced axis (O(1) look-up), 0 otherwise.
+  std::array<double, 3> nodes_per_m_{0.0, 0.0, 0.0};
+  /// 1 / (segment length) of each axis (a multiplication instead of a division).
+  std::array<std::vector<double>, 3> per_segment_;
 };
 
 /// Every grid of one data file.

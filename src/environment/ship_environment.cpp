@@ -7,13 +7,6 @@ namespace bladesail::environment {
 
 namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 }  // namespace
 
 double ShipRoll::angle(double t) const {
@@ -35,6 +28,7 @@ ShipEnvironment::ShipEnvironment(Definition d) : def_(std::move(d)) {
   wind_axes_.col(1) = Eigen::Vector3d::UnitZ().cross(heading);  // 90° to the left
   wind_axes_.col(2) = Eigen::Vector3d::UnitZ();
   free_stream_level_ = def_.wind.speed_mps * heading;
+  still_ = frame_snapshot(0.0);
   const auto* grid = std::get_if<GriddedAirwake>(&def_.airwake);
   if (!def_.intensity && grid == nullptr && def_.turbulence.model() != Turbulence::Model::kNone) {
     throw InputError("", "/turbulence",
@@ -58,6 +52,14 @@ ShipEnvironment::ShipEnvironment(Definition d) : def_(std::move(d)) {
 }
 
 EnvironmentSnapshot ShipEnvironment::snapshot(double t) const {
+  // Without roll the frame part does not depend on time: computed once.
+  EnvironmentSnapshot s = def_.roll.amplitude_rad == 0.0 ? still_ : frame_snapshot(t);
+  s.t_s = t;
+  s.turbulence_signals = def_.turbulence.signals(t);
+  return s;
+}
+
+EnvironmentSnapshot ShipEnvironment::frame_snapshot(double t) const {
   EnvironmentSnapshot s;
   s.t_s = t;
   s.roll_rad = def_.roll.amplitude_rad == 0.0 ? 0.0 : def_.roll.angle(t);
@@ -70,61 +72,67 @@ EnvironmentSnapshot ShipEnvironment::snapshot(double t) const {
   w.z() = 0.0;
   const double n = w.norm();
   s.wind_on_disk_h = n > 1e-12 ? Eigen::Vector3d(w / n) : Eigen::Vector3d::UnitX();
-  s.turbulence_signals = def_.turbulence.signals(t);
+  s.turbulence_signals = Eigen::Vector3d::Zero();
   return s;
+}
+
+Eigen::Vector3d ShipEnvironment::deterministic_velocity(const DeterministicAirwake& a,
+                                                        const EnvironmentSnapshot& s,
+                                                        const Eigen::Vector3d& p_h) const {
+  const double kv = a.gust_factor * def_.wind.speed_mps;
+  double vertical = 0.0;
+  if (a.kind != DeterministicAirwake::Kind::kHorizontal &&
+      a.kind != DeterministicAirwake::Kind::kConstant) {
+    const double xi = p_h.dot(s.wind_on_disk_h) / def_.rotor_radius_m;
+    vertical = a.kind == DeterministicAirwake::Kind::kLinear
+                   ? -kv * xi
+                   : (xi < 0.0 ? kv : (xi > 0.0 ? -kv : 0.0));  // step
+  } else if (a.kind == DeterministicAirwake::Kind::kConstant) {
+    vertical = kv;
+  }
+  return free_stream_level_ + Eigen::Vector3d(0.0, 0.0, vertical);
 }
 
 Eigen::Vector3d ShipEnvironment::mean_velocity_level(const EnvironmentSnapshot& s,
                                                      const Eigen::Vector3d& p_l,
                                                      const Eigen::Vector3d& p_h) const {
-  const double V = def_.wind.speed_mps;
-  return std::visit(Overloaded{
-                        [&](const DeterministicAirwake& a) -> Eigen::Vector3d {
-                          const double kv = a.gust_factor * V;
-                          const double xi = p_h.dot(s.wind_on_disk_h) / def_.rotor_radius_m;
-                          double vertical = 0.0;
-                          switch (a.kind) {
-                            case DeterministicAirwake::Kind::kHorizontal:
-                              break;
-                            case DeterministicAirwake::Kind::kConstant:
-                              vertical = kv;
-                              break;
-                            case DeterministicAirwake::Kind::kStep:
-                              vertical = xi < 0.0 ? kv : (xi > 0.0 ? -kv : 0.0);
-                              break;
-                            case DeterministicAirwake::Kind::kLinear:
-                              vertical = -kv * xi;
-                              break;
-                          }
-                          return free_stream_level_ + Eigen::Vector3d(0.0, 0.0, vertical);
-                        },
-                        [&](const GriddedAirwake& g) -> Eigen::Vector3d {
-                          return V * g.grid->sample(p_l, g.out_of_grid, g.label).velocity_over_V;
-                        },
-                    },
-                    def_.airwake);
+  if (const auto* g = std::get_if<GriddedAirwake>(&def_.airwake)) {
+    return def_.wind.speed_mps * g->grid->sample_velocity(p_l, g->out_of_grid, g->label);
+  }
+  return deterministic_velocity(std::get<DeterministicAirwake>(def_.airwake), s, p_h);
 }
 
 Eigen::Vector3d ShipEnvironment::air_velocity(const EnvironmentSnapshot& s,
                                               const Eigen::Vector3d& p_h) const {
-  const Eigen::Vector3d p_l = s.hub_in_level + s.hub_to_level * p_h;
   const double V = def_.wind.speed_mps;
+  const bool turbulent = def_.turbulence.model() != Turbulence::Model::kNone;
+  const bool rolling = s.roll_rate_rad_per_s != 0.0;
+  const auto* g = std::get_if<GriddedAirwake>(&def_.airwake);
+  // The level-frame point: needed by the grid and by the deck motion only.
+  Eigen::Vector3d p_l = Eigen::Vector3d::Zero();
+  if (g != nullptr || rolling) p_l = s.hub_in_level + s.hub_to_level * p_h;
   Eigen::Vector3d v;
   Eigen::Vector3d intensity = Eigen::Vector3d::Zero();
-  if (const auto* g = std::get_if<GriddedAirwake>(&def_.airwake)) {
-    const AirwakeGrid::Sample sample = g->grid->sample(p_l, g->out_of_grid, g->label);
-    v = V * sample.velocity_over_V;
-    intensity = def_.intensity ? *def_.intensity : sample.intensity;
+  if (g != nullptr) {
+    if (turbulent && !def_.intensity) {
+      const AirwakeGrid::Sample sample = g->grid->sample(p_l, g->out_of_grid, g->label);
+      v = V * sample.velocity_over_V;
+      intensity = sample.intensity;
+    } else {
+      v = V * g->grid->sample_velocity(p_l, g->out_of_grid, g->label);
+      if (def_.intensity) intensity = *def_.intensity;
+    }
   } else {
-    v = mean_velocity_level(s, p_l, p_h);
+    v = deterministic_velocity(std::get<DeterministicAirwake>(def_.airwake), s, p_h);
     if (def_.intensity) intensity = *def_.intensity;
   }
-  if (def_.turbulence.model() != Turbulence::Model::kNone) {
-    v += wind_axes_ * (V * intensity.cwiseProduct(s.turbulence_signals));
+  if (turbulent) v += wind_axes_ * (V * intensity.cwiseProduct(s.turbulence_signals));
+  // Deck motion: the frame point moves with ω × (p − c); the air relative to it
+  // (ω = φ̇ x̂, so ω × d = φ̇ (0, −d_z, d_y)).
+  if (rolling) {
+    const Eigen::Vector3d d = p_l - s.roll_axis_point;
+    v -= Eigen::Vector3d(0.0, -s.roll_rate_rad_per_s * d.z(), s.roll_rate_rad_per_s * d.y());
   }
-  // Deck motion: the frame point moves with ω × (p − c); the air relative to it.
-  const Eigen::Vector3d omega(s.roll_rate_rad_per_s, 0.0, 0.0);
-  v -= omega.cross(p_l - s.roll_axis_point);
   return s.hub_to_level.transpose() * v;
 }
 

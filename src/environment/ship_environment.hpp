@@ -146,10 +146,18 @@ class ShipEnvironment {
   const Eigen::Matrix3d& wind_axes() const { return wind_axes_; }
 
  private:
+  /// Level-frame velocity of a deterministic airwake at p_H (V ŵ + vertical).
+  Eigen::Vector3d deterministic_velocity(const DeterministicAirwake& a,
+                                         const EnvironmentSnapshot& s,
+                                         const Eigen::Vector3d& p_h) const;
+  /// The time-only part of snapshot() without turbulence signals.
+  EnvironmentSnapshot frame_snapshot(double t_s) const;
+
   Definition def_;
   Eigen::Matrix3d ship_to_hub_axes_;  ///< hub_axes_in_ship (tilt and turning).
   Eigen::Matrix3d wind_axes_;
   Eigen::Vector3d free_stream_level_;  ///< V ŵ.
+  EnvironmentSnapshot still_;          ///< frame_snapshot of a ship that does not roll.
 };
 
 }  // namespace bladesail::environment
