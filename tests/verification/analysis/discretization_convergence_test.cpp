@@ -62,16 +62,7 @@ double engagement_peak(SolutionSpace space, int modes, int elements) {
 double smooth_lowest_tip(const rotor::Rotor& rotor, SolutionSpace space, int modes) {
   analysis::LoadedCase lc = h46_example();
   lc.rotor = rotor;
-  lc.rotor.hub.blades = 1;
-  lc.rotor.hub.stops = {};
-  const double omega = 0.2 * lc.rotor.hub.rotor_speed_rad_per_s;
-  lc.c = testing::vacuum_case(lc.rotor, 0.2, 2.0 * 2.0 * units::kPi / omega, 9.81);
-  environment::ShipEnvironment::Definition tilted;
-  tilted.rotor_radius_m = lc.rotor.hub.radius_m;
-  tilted.ship.shaft_tilt_rad = units::deg(10.0);
-  lc.c.environment = std::make_shared<const environment::ShipEnvironment>(tilted);
-  lc.c.initial.kind = analysis::InitialCondition::Kind::kStatic;
-  lc.c.history_rate_hz = 1e-3;  // Only the first row.
+  testing::make_smooth_problem(lc);
   lc.solver.space = space;
   lc.solver.modes = modes;
   lc.solver.driver.azimuth_step_rad = units::deg(2.0);

@@ -88,16 +88,7 @@ TEST(H46Transient, StaticStartHoldsOnFineMeshes) {
 /// once per revolution), from static equilibrium, stops removed: smooth forces.
 double tip_after(analysis::SolutionSpace space, dynamics::Scheme scheme, double step_deg) {
   analysis::LoadedCase lc = h46_example(1.0);
-  lc.rotor.hub.blades = 1;
-  lc.rotor.hub.stops = {};
-  const double omega = 0.2 * lc.rotor.hub.rotor_speed_rad_per_s;
-  lc.c = testing::vacuum_case(lc.rotor, 0.2, 2.0 * 2.0 * units::kPi / omega, 9.81);
-  environment::ShipEnvironment::Definition tilted;
-  tilted.rotor_radius_m = lc.rotor.hub.radius_m;
-  tilted.ship.shaft_tilt_rad = units::deg(10.0);
-  lc.c.environment = std::make_shared<const environment::ShipEnvironment>(tilted);
-  lc.c.initial.kind = analysis::InitialCondition::Kind::kStatic;
-  lc.c.history_rate_hz = 1e-3;  // Only the first row.
+  testing::make_smooth_problem(lc);
   lc.solver.space = space;
   lc.solver.modes = 8;
   lc.solver.driver.scheme = scheme;

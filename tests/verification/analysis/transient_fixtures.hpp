@@ -69,4 +69,21 @@ inline dynamics::BladeCase blade_case(const rotor::Rotor& r, const structure::Bl
                              0.0};
 }
 
+/// The smooth problem of the convergence tests, made of a loaded H-46 case:
+/// one blade at constant 20 %NR for 2 revolutions in vacuum with the shaft
+/// tilted 10° (gravity then forces the blade once per revolution), stops
+/// removed, from static equilibrium. The solver settings are the caller's.
+inline void make_smooth_problem(analysis::LoadedCase& lc) {
+  lc.rotor.hub.blades = 1;
+  lc.rotor.hub.stops = {};
+  const double omega = 0.2 * lc.rotor.hub.rotor_speed_rad_per_s;
+  lc.c = vacuum_case(lc.rotor, 0.2, 2.0 * 2.0 * units::kPi / omega, 9.81);
+  environment::ShipEnvironment::Definition tilted;
+  tilted.rotor_radius_m = lc.rotor.hub.radius_m;
+  tilted.ship.shaft_tilt_rad = units::deg(10.0);
+  lc.c.environment = std::make_shared<const environment::ShipEnvironment>(tilted);
+  lc.c.initial.kind = analysis::InitialCondition::Kind::kStatic;
+  lc.c.history_rate_hz = 1e-3;  // Only the first row.
+}
+
 }  // namespace bladesail::testing
