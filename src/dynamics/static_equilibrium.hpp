@@ -1,11 +1,13 @@
 // Static equilibrium F(t, q, 0) = 0 of an EventModel at rest (the blade on its
 // droop stop under gravity and the wind), by pseudo-transient continuation:
-// Newton steps on (M/τ² + K) with the pseudo time step τ growing geometrically,
-// so a hinge that has no stiffness at rest (a free lag hinge at Ω = 0) moves
-// under its load until a stop holds it, instead of making the tangent singular.
-// As τ grows the iteration becomes Newton's method on K, and it stops when
+// Newton steps on (M/τ² + K) with the pseudo time step τ growing geometrically
+// up to 1 s, so a hinge that has no stiffness at rest (a free lag hinge at
+// Ω = 0) moves under its load until a stop holds it, instead of making the
+// tangent singular. On the stiff directions the iteration becomes Newton's
+// method on K, and it stops when
 // the Newton correction is below the tolerance, or has stagnated at a level
-// (below 1e-7 relative) that only rounding explains.
+// (below 1e-7 relative) that only rounding explains. A direction nothing
+// holds never converges: the result says so.
 #pragma once
 
 #include <string>
