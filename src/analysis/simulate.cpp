@@ -8,11 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/QR>
-
 #include "aero/leishman_beddoes.hpp"
 #include "aero/quasi_steady.hpp"
 #include "analysis/case_schema.hpp"
+#include "analysis/torque_coupling.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "core/units.hpp"
@@ -125,12 +124,6 @@ struct OutputRow {
   double time_s = 0.0;
   dynamics::BladeSample sample;
   double torque_N_m = 0.0;
-};
-
-/// What a blade demands of the shaft at one instant: its aerodynamic torque
-/// (N·m, opposing rotation) and its lag momentum ∫ m r v̇ dr (N·m·s).
-struct ShaftSample {
-  double time_s = 0.0, aero_N_m = 0.0, lag_momentum_N_m_s = 0.0;
 };
 
 struct BladeRun {
@@ -429,146 +422,24 @@ Result assemble(const std::vector<BladeRun>& runs, const Case& c, double omega0)
   return r;
 }
 
-/// The blades' shaft torque recorded along a rotor speed profile Ω_k(t), as
-/// the drivetrain's load Q_L(t, Ω). The lag-inertia torque is the rate of the
-/// recorded lag momentum, constant between samples, so the drivetrain
-/// receives exactly the angular momentum the blades' lag motion exchanged
-/// (no aliasing of the sharp lag accelerations at stop impacts). The
-/// aerodynamic part is linear between samples and scaled by
-/// (Ω/Ω_k(t))² where the rotor turns (blended in between 5 and 15 %NR of
-/// Ω_k): it makes the drag implicit in the drivetrain integration, which
-/// speeds up the fixed point and leaves the converged solution unchanged (the
-/// factor is 1 at Ω = Ω_k).
-class ShaftLoad {
- public:
-  ShaftLoad(const std::vector<BladeRun>& runs, const operation::RotorSpeedProfile& along,
-            double omega0)
-      : runs_(runs), along_(along), omega0_(omega0) {}
-
-  double operator()(double t, double omega) const {
-    double aero = 0.0, lag = 0.0;
-    for (const BladeRun& run : runs_) {
-      const auto& s = run.shaft;
-      if (s.empty()) continue;
-      const auto hi = std::lower_bound(s.begin(), s.end(), t,
-                                       [](const ShaftSample& a, double x) { return a.time_s < x; });
-      if (hi == s.begin() || hi == s.end()) {
-        aero += (hi == s.begin() ? s.front() : s.back()).aero_N_m;
-        continue;
-      }
-      const ShaftSample& a = *(hi - 1);
-      const double span = hi->time_s - a.time_s;
-      aero += a.aero_N_m + (t - a.time_s) / span * (hi->aero_N_m - a.aero_N_m);
-      lag += (hi->lag_momentum_N_m_s - a.lag_momentum_N_m_s) / span;
-    }
-    const double f_k = along_.fraction(t);
-    const double w = std::clamp((f_k - 0.05) / 0.1, 0.0, 1.0);
-    const double blend = w * w * (3.0 - 2.0 * w);
-    const double ratio = f_k > 0.0 ? omega / (f_k * omega0_) : 1.0;
-    return aero * (1.0 + blend * (ratio * ratio - 1.0)) + lag;
-  }
-
- private:
-  const std::vector<BladeRun>& runs_;
-  const operation::RotorSpeedProfile& along_;
-  double omega0_;
-};
-
-/// %NR of a profile at the given times.
-std::vector<double> sampled(const operation::RotorSpeedProfile& p, const std::vector<double>& t) {
-  std::vector<double> out;
-  for (double ti : t) out.push_back(100.0 * p.fraction(ti));
-  return out;
-}
-
-/// Interface quasi-Newton with an inverse Jacobian from least squares
-/// (IQN-ILS, Degroote, Bathe & Vierendeels 2009) for the fixed point x = G(x):
-/// from the inputs x_i and outputs g_i = G(x_i) of the iterations so far, the
-/// next input is g_k + W α with α minimizing |V α + r_k|, where r = g − x and
-/// the columns of V, W are the differences of successive residuals and outputs.
-/// The first update is plain (x₁ = g₀).
-class QuasiNewton {
- public:
-  std::vector<double> next(const std::vector<double>& x, const std::vector<double>& g) {
-    const auto n = static_cast<Eigen::Index>(x.size());
-    Eigen::VectorXd r(n), out(n);
-    for (Eigen::Index i = 0; i < n; ++i) r[i] = g[i] - x[i];
-    out = Eigen::Map<const Eigen::VectorXd>(g.data(), n);
-    if (!residuals_.empty()) {
-      const auto m = static_cast<Eigen::Index>(residuals_.size());
-      Eigen::MatrixXd v(n, m), w(n, m);
-      for (Eigen::Index j = 0; j < m; ++j) {
-        v.col(j) = r - residuals_[static_cast<std::size_t>(j)];
-        w.col(j) = out - outputs_[static_cast<std::size_t>(j)];
-      }
-      const Eigen::VectorXd alpha = v.colPivHouseholderQr().solve(-r);
-      out += w * alpha;
-    }
-    residuals_.push_back(r);
-    outputs_.push_back(Eigen::Map<const Eigen::VectorXd>(g.data(), n));
-    return {out.data(), out.data() + n};
-  }
-
- private:
-  std::vector<Eigen::VectorXd> residuals_, outputs_;
-};
-
-/// Torque-driven rotor speed by fixed-point (waveform relaxation) iterations:
-/// run the blades along Ω_k(t), integrate the drivetrain with their shaft
-/// torque to get G(Ω_k)(t), until the two differ by at most tolerance_pct;
-/// the next iterate is Ω_k + θ_k (G(Ω_k) − Ω_k) on the drivetrain's time grid
-/// with Aitken's θ_k. Relaxation is needed: the lag-inertia torque responds
-/// to Ω̇ through the blades' lag dynamics, and fed back one iteration late it
-/// makes the plain iteration diverge (the partitioned added-mass problem).
+/// The torque-driven case: the blades run along each iterate of the rotor
+/// speed, recording what they demand of the shaft (torque_coupling.hpp).
 Result torque_driven(const rotor::Rotor& rotor, const Case& c, const SolverOptions& options,
                      Prepared prepared) {
   const operation::Drivetrain& d = *c.operation.drivetrain;
   const double omega0 = rotor.hub.rotor_speed_rad_per_s;
-  const double duration = c.operation.duration_s;
   const double blades_inertia =
       rotor.hub.blades * dynamics::blade_shaft_inertia_kg_m2(prepared.model, rotor);
   prepared.shaft_interval_s = 0.5 * d.time_step_s;
-  Case along = c;  // First guess: the drivetrain with the blades' inertia and no load.
-  along.operation.profile = operation::drive(
-      d, omega0, blades_inertia, [](double, double) { return 0.0; }, duration);
-  std::vector<double> times;
-  for (double t = 0.0; t < duration; t += d.time_step_s) times.push_back(t);
-  times.push_back(duration);
-  std::vector<double> x = sampled(along.operation.profile, times);
-  QuasiNewton update;
-  for (int k = 1;; ++k) {
-    const std::vector<BladeRun> runs = run_blades(rotor, along, options, prepared);
-    Result r = assemble(runs, along, omega0);
-    r.coupling = RotorSpeedCoupling{k, 0.0, false};
-    if (!r.ok) {
-      r.failure = "torque-driven iteration " + std::to_string(k) + ", " + r.failure;
-      return r;
-    }
-    const ShaftLoad load(runs, along.operation.profile, omega0);
-    const std::vector<double> output = sampled(
-        operation::drive(
-            d, omega0, blades_inertia, [&](double t, double w) { return load(t, w); }, duration),
-        times);
-    double change = 0.0;
-    std::vector<double> residual(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      residual[i] = output[i] - x[i];
-      change = std::max(change, std::abs(residual[i]));
-    }
-    r.coupling->change_pct = change;
-    r.coupling->converged = change <= d.tolerance_pct;
-    if (r.coupling->converged) return r;
-    if (k >= d.max_iterations) {
-      r.ok = false;
-      r.failure = "the torque-driven rotor speed did not converge: it still changed by " +
-                  std::to_string(change) + " %NR after " + std::to_string(k) +
-                  " blade runs (raise torque_driven/max_iterations or tolerance_pct)";
-      return r;
-    }
-    x = update.next(x, output);
-    for (double& xi : x) xi = std::clamp(xi, 0.0, 100.0 * d.governed_fraction);
-    along.operation.profile = operation::RotorSpeedProfile::tabulated(times, x);
-  }
+  const auto run_along = [&](const operation::RotorSpeedProfile& profile, ShaftHistory& shaft) {
+    Case along = c;
+    along.operation.profile = profile;
+    std::vector<BladeRun> runs = run_blades(rotor, along, options, prepared);
+    shaft.clear();
+    for (BladeRun& run : runs) shaft.push_back(std::move(run.shaft));
+    return assemble(runs, along, omega0);
+  };
+  return couple_drivetrain(d, omega0, blades_inertia, c.operation.duration_s, run_along);
 }
 
 }  // namespace
