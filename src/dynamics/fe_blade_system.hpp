@@ -35,7 +35,7 @@ class FeBladeSystem : public BladeSystem {
   bool begin_step(MotionState& s) override;
   void accept(const MotionState& s) override;
 
-  BladeSample sample(const MotionState& s) const override { return hub_.sample(s.q, s.v); }
+  BladeSample sample(const MotionState& s) const override { return hub_.sample(s.t, s.q, s.v); }
   double aero_torque_at(const MotionState& s) override;
   double lag_momentum(const MotionState& s) const override { return lag_row_.dot(s.v); }
   const StopImpacts& impacts() const override { return hub_.impacts(); }

@@ -137,4 +137,28 @@ BladeSample HubElements::sample(const Eigen::VectorXd& q, const Eigen::VectorXd&
   return out;
 }
 
+BladeSample HubElements::sample(double t, const Eigen::VectorXd& q,
+                                const Eigen::VectorXd& v) const {
+  BladeSample out = sample(q, v);
+  const structure::RootDofs& root = case_.model.root_dofs();
+  if (!root.flap_hinge && !root.lag_hinge) return out;
+  Instant at;
+  const operation::RotorSpeedSample rs = rotor_speed_at(case_, t);
+  at.speed_fraction = rs.fraction;
+  at.controls = case_.operation.controls.at(t, 100.0 * rs.fraction);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(q.size());
+  add_moments(at, q, v, f);
+  const rotor::Hub& hub = case_.rotor.hub;
+  // The moment the blade's root carries is minus the one the hinge exerts on it.
+  if (root.flap_hinge) {
+    const int b = *root.flap_hinge;
+    out.root_flap_moment_N_m = -(f[b] - hub.flap_spring_N_m_per_rad * q[b]);
+  }
+  if (root.lag_hinge) {
+    const int z = *root.lag_hinge;
+    out.root_lag_moment_N_m = -(f[z] - hub.lag_spring_N_m_per_rad * q[z]);
+  }
+  return out;
+}
+
 }  // namespace bladesail::dynamics

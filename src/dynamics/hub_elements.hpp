@@ -50,6 +50,11 @@ class HubElements {
   bool update_engagement(double speed_fraction);
 
   BladeSample sample(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  /// The sample at time t. At an articulated root the bending moment is the
+  /// hinge's (stops, dampers, hinge springs), so the root flap and lag moments
+  /// are taken from the hinge elements rather than from the root element's
+  /// curvature (which a hinged mode set, free at the hinge, cannot carry).
+  BladeSample sample(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
   const StopImpacts& impacts() const { return impacts_; }
 
  private:

@@ -282,7 +282,9 @@ double ModalBladeSystem::max_frequency(const MotionState& s) const {
 BladeSample ModalBladeSystem::sample(const MotionState& s) const {
   Eigen::VectorXd q, v;
   physical(s, q, v);
-  return hub_.sample(q, v);
+  BladeSample out = hub_.sample(s.t, q, v);
+  if (clamped_) out.root_flap_moment_N_m = -reaction(s.t, s.q, s.v);  // The clamp's moment.
+  return out;
 }
 
 double ModalBladeSystem::aero_torque_at(const MotionState& s) {
