@@ -275,7 +275,7 @@ std::unique_ptr<dynamics::BladeSystem> make_system(const dynamics::BladeCase& bc
 struct SectionModels {
   std::unique_ptr<aero::QuasiSteadyModel> quasi_steady;
   std::unique_ptr<aero::LeishmanBeddoesModel> unsteady;
-  SectionModels(const Case& c) {
+  explicit SectionModels(const Case& c) {
     if (c.aero == AeroModel::kQuasiSteady) {
       quasi_steady = std::make_unique<aero::QuasiSteadyModel>(c.airfoil);
     } else if (c.aero == AeroModel::kLeishmanBeddoes) {
@@ -328,10 +328,14 @@ BladeRun run_blade(const rotor::Rotor& rotor, const Case& c, const SolverOptions
     const Instant when{st.t, 100.0 * rs.fraction, std::fmod(psi * units::kRadToDeg, 360.0)};
     const dynamics::BladeSample sample = system.sample(st);
     run.metrics.observe(sample, when);
-    if (next_output <= st.t + 1e-9) {
+    const bool output = next_output <= st.t + 1e-9;
+    const bool shaft =
+        prepared.shaft_interval_s > 0.0 &&
+        (run.shaft.empty() || st.t >= run.shaft.back().time_s + prepared.shaft_interval_s);
+    const double torque = output || shaft ? system.aero_torque_at(st) : 0.0;
+    if (output) {
       // Rows at the exact output instants, interpolated between step ends (the
       // torque is the step end's).
-      const double torque = system.aero_torque_at(st);
       while (next_output <= st.t + 1e-9) {
         const double span = st.t - previous_t;
         const double w = span > 0.0 ? std::clamp((next_output - previous_t) / span, 0.0, 1.0) : 1.0;
@@ -341,10 +345,7 @@ BladeRun run_blade(const rotor::Rotor& rotor, const Case& c, const SolverOptions
     }
     previous = sample;
     previous_t = st.t;
-    if (prepared.shaft_interval_s > 0.0 &&
-        (run.shaft.empty() || st.t >= run.shaft.back().time_s + prepared.shaft_interval_s)) {
-      run.shaft.push_back({st.t, system.aero_torque_at(st), system.lag_momentum(st)});
-    }
+    if (shaft) run.shaft.push_back({st.t, torque, system.lag_momentum(st)});
   };
   const dynamics::DriverOutcome out = dynamics::integrate(
       system, s, c.operation.duration_s,

@@ -142,10 +142,10 @@ BladeLoads::LbState BladeLoads::states_at(const Committed& c, const aero::Sectio
   if (!(tau > 0.0)) return c.x;
   const aero::LeishmanBeddoesModel& lb = *case_.unsteady;
   // Kinematics linear from (t_n, c.k) to (t_n + τ, k); their rates are constant.
-  aero::SectionKinematics k0 = c.k, rate = k;
-  rate.u_t_dot_mps2 = (k.u_t_mps - k0.u_t_mps) / tau;
-  rate.u_p_dot_mps2 = (k.u_p_mps - k0.u_p_mps) / tau;
-  rate.theta_ddot_rad_per_s2 = (k.theta_dot_rad_per_s - k0.theta_dot_rad_per_s) / tau;
+  const aero::SectionKinematics& k0 = c.k;
+  const double u_t_dot = (k.u_t_mps - k0.u_t_mps) / tau;
+  const double u_p_dot = (k.u_p_mps - k0.u_p_mps) / tau;
+  const double theta_ddot = (k.theta_dot_rad_per_s - k0.theta_dot_rad_per_s) / tau;
   auto at = [&](double s) {
     aero::SectionKinematics m = k0;
     m.u_t_mps += s * (k.u_t_mps - k0.u_t_mps);
@@ -154,9 +154,9 @@ BladeLoads::LbState BladeLoads::states_at(const Committed& c, const aero::Sectio
     m.theta_rad += s * (k.theta_rad - k0.theta_rad);
     m.theta_dot_rad_per_s += s * (k.theta_dot_rad_per_s - k0.theta_dot_rad_per_s);
     m.spoiler_fraction += s * (k.spoiler_fraction - k0.spoiler_fraction);
-    m.u_t_dot_mps2 = rate.u_t_dot_mps2;
-    m.u_p_dot_mps2 = rate.u_p_dot_mps2;
-    m.theta_ddot_rad_per_s2 = rate.theta_ddot_rad_per_s2;
+    m.u_t_dot_mps2 = u_t_dot;
+    m.u_p_dot_mps2 = u_p_dot;
+    m.theta_ddot_rad_per_s2 = theta_ddot;
     return m;
   };
   const double speed = std::max({std::hypot(k0.u_t_mps, k0.u_p_mps),

@@ -98,8 +98,7 @@ bool FeBladeSystem::cross_event(int i, MotionState& s) {
   if (impact) {
     const StopId id = hub_.stop_id(i);
     const structure::RootDofs& root = case_.model.root_dofs();
-    const bool flap = id == StopId::kDroop || id == StopId::kFlap;
-    hub_.count_impact(i, s.v[*(flap ? root.flap_hinge : root.lag_hinge)]);
+    hub_.count_impact(i, s.v[*(is_flap_stop(id) ? root.flap_hinge : root.lag_hinge)]);
   }
   return impact;
 }

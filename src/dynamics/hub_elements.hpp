@@ -20,6 +20,9 @@ namespace bladesail::dynamics {
 
 enum class StopId { kDroop, kFlap, kLead, kLag };
 
+/// Droop and flap stops act on the flap hinge, lead and lag stops on the lag hinge.
+inline bool is_flap_stop(StopId id) { return id == StopId::kDroop || id == StopId::kFlap; }
+
 /// Hinge moments and their tangents on the hinge dofs.
 struct HingeTangent {
   double k_beta = 0.0, c_beta = 0.0;  ///< −∂M/∂β, −∂M/∂β̇ (flap hinge).

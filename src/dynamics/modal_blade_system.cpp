@@ -192,20 +192,24 @@ double ModalBladeSystem::event(int i, double t, const Eigen::VectorXd& p,
   return hub_.clearance(i, q_) + kReleaseBias;
 }
 
+void ModalBladeSystem::project(std::optional<int> stop, const Eigen::VectorXd& q,
+                               const Eigen::VectorXd& v, MotionState& s) {
+  clamped_ = stop;
+  const ModalSpace& sp = space();
+  s.q = sp.phi_t_mass * (clamped_ ? Eigen::VectorXd(q - offset() * basis_.rigid_flap) : q);
+  s.v = sp.phi_t_mass * v;
+}
+
 void ModalBladeSystem::swap_to(std::optional<int> stop, MotionState& s) {
   Eigen::VectorXd q, v;
   physical(s, q, v);
-  clamped_ = stop;
-  const ModalSpace& sp = space();
-  if (clamped_) q -= offset() * basis_.rigid_flap;
-  s.q = sp.phi_t_mass * q;
-  s.v = sp.phi_t_mass * v;
+  project(stop, q, v, s);
   ++swaps_;
 }
 
 bool ModalBladeSystem::cross_event(int i, MotionState& s) {
   const StopId id = hub_.stop_id(i);
-  if (swapping_ && (id == StopId::kDroop || id == StopId::kFlap) && clamped_ == i) {
+  if (swapping_ && is_flap_stop(id) && clamped_ == i) {
     swap_to(std::nullopt, s);  // The stop would have to pull: release.
     return false;
   }
@@ -213,9 +217,8 @@ bool ModalBladeSystem::cross_event(int i, MotionState& s) {
   physical(s, q, v);
   if (hub_.clearance(i, q) > 0.0) return false;  // Leaving a spring stop.
   const structure::RootDofs& root = case_.model.root_dofs();
-  const bool flap = id == StopId::kDroop || id == StopId::kFlap;
-  hub_.count_impact(i, v[*(flap ? root.flap_hinge : root.lag_hinge)]);
-  if (swapping_ && (id == StopId::kDroop || id == StopId::kFlap) && !clamped_) {
+  hub_.count_impact(i, v[*(is_flap_stop(id) ? root.flap_hinge : root.lag_hinge)]);
+  if (swapping_ && is_flap_stop(id) && !clamped_) {
     swap_to(i, s);
     // A blade that the stop would have to hold down bounces off at once: the
     // impact only removed its hinge rate.
@@ -226,20 +229,13 @@ bool ModalBladeSystem::cross_event(int i, MotionState& s) {
 
 void ModalBladeSystem::enter(MotionState& s) {
   const Eigen::VectorXd q = s.q, v = s.v;
-  const ModalSpace& hinged = basis_.hinged;
-  s.q = hinged.phi_t_mass * q;
-  s.v = hinged.phi_t_mass * v;
+  project(std::nullopt, q, v, s);
   if (!swapping_) return;
   hub_.update_engagement(rotor_speed_at(case_, s.t).fraction);
   for (int i = 0; i < hub_.stop_count(); ++i) {
-    const StopId id = hub_.stop_id(i);
-    if ((id == StopId::kDroop || id == StopId::kFlap) && hub_.clearance(i, q) <= 0.0) {
-      clamped_ = i;  // The same projection as an impact, from the full state.
-      const ModalSpace& sp = space();
-      s.q = sp.phi_t_mass * (q - offset() * basis_.rigid_flap);
-      s.v = sp.phi_t_mass * v;
-      if (event(i, s.t, s.q, s.v) > 0.0) swap_to(std::nullopt, s);  // The stop would pull.
-      swaps_ = 0;
+    if (is_flap_stop(hub_.stop_id(i)) && hub_.clearance(i, q) <= 0.0) {
+      project(i, q, v, s);  // The same projection as an impact, from the full state.
+      if (event(i, s.t, s.q, s.v) > 0.0) project(std::nullopt, q, v, s);  // The stop would pull.
       return;
     }
   }
@@ -263,7 +259,7 @@ double ModalBladeSystem::max_frequency(const MotionState& s) const {
     if (dof) q_[*dof] = hinge_state(*dof, s.q, s.v).angle_rad;
   }
   for (int i = 0; i < hub_.stop_count(); ++i) {
-    const bool flap = hub_.stop_id(i) == StopId::kDroop || hub_.stop_id(i) == StopId::kFlap;
+    const bool flap = is_flap_stop(hub_.stop_id(i));
     const auto& dof = flap ? root.flap_hinge : root.lag_hinge;
     if (dof && !(flap && clamped_) && hub_.clearance(i, q_) <= 0.0) {
       lambda += hub_.stop(i).stiffness_N_m_per_rad * sp.modes.shapes.row(*dof).squaredNorm();

@@ -79,6 +79,10 @@ class ModalBladeSystem : public BladeSystem {
   /// Moment the clamp exerts on the blade at the flap hinge (positive up).
   double reaction(double t, const Eigen::VectorXd& p, const Eigen::VectorXd& pd) const;
   void swap_to(std::optional<int> stop, MotionState& s);
+  /// Maps the physical state (q, q̇) into the set of `stop` (nullopt: hinged)
+  /// by the mass-weighted projection.
+  void project(std::optional<int> stop, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+               MotionState& s);
 
   const BladeCase& case_;
   const ModalBasis& basis_;
