@@ -47,6 +47,7 @@ SolverOptions solver_options_from_json(const json& j) {
   o.driver.newmark.bossak_alpha = scheme == "bossak" ? j["bossak_alpha"].get<double>() : 0.0;
   o.driver.azimuth_step_rad = units::deg(j["azimuth_step_deg"].get<double>());
   o.driver.max_time_step_s = j["max_time_step_s"].get<double>();
+  o.driver.step_error_tolerance = j["step_error_tolerance"].get<double>();
   o.modes = j["modes"].get<int>();
   o.aero_stations = j["aero_stations"].get<int>();
   o.modal_reference_fraction = j["modal_reference_speed_pct"].get<double>() / 100.0;

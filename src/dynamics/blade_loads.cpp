@@ -65,7 +65,12 @@ BladeLoads::BladeLoads(const BladeCase& c, std::vector<AeroStation> stations) : 
     st.weight_m = a.weight_m;
     st.twist_rad = s.twist_rad;
     const auto& band = c.rotor.blade.spoiler;
-    st.spoiler = band && st.r_m >= band->r_start_m && st.r_m <= band->r_end_m;
+    if (band && a.weight_m > 0.0) {
+      // The station stands for the span r ± w/2 (a strip, or a Gauss point's share).
+      const double lo = std::max(a.r_m - 0.5 * a.weight_m, band->r_start_m);
+      const double hi = std::min(a.r_m + 0.5 * a.weight_m, band->r_end_m);
+      st.spoiler_coverage = std::clamp((hi - lo) / a.weight_m, 0.0, 1.0);
+    }
     st.geometry.chord_m = s.chord_m;
     // The aerodynamic centre (quarter chord) lies aero_offset_m ahead of the elastic axis.
     st.geometry.elastic_axis_over_c = 0.25 + s.aero_offset_m / s.chord_m;
@@ -138,8 +143,14 @@ aero::SectionKinematics BladeLoads::kinematics(const Instant& at, const Frame& f
   k.u_r_mps = u.x();
   k.theta_rad = fr.pitch0 + st.twist_rad + d.phi_rad;
   k.theta_dot_rad_per_s = fr.pitch_rate + dd.phi_rad;
-  k.spoiler_fraction = st.spoiler ? at.controls.spoiler_fraction : 0.0;
+  k.spoiler_fraction = st.spoiler_coverage * at.controls.spoiler_fraction;
   return k;
+}
+
+double BladeLoads::spoiled_span_m() const {
+  double span = 0.0;
+  for (const Station& st : stations_) span += st.spoiler_coverage * st.weight_m;
+  return span;
 }
 
 BladeLoads::LbState BladeLoads::states_at(const Committed& c, const aero::SectionKinematics& k,

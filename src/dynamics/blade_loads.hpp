@@ -112,6 +112,8 @@ class BladeLoads {
 
   /// The aerodynamic stations: Gauss points outboard of the root cutout.
   int station_count() const { return static_cast<int>(stations_.size()); }
+  /// Span the spoiler band covers in the quadrature: Σ coverage · weight (m).
+  double spoiled_span_m() const;
   /// Section loads at every station from the stations' motion; returns the
   /// aerodynamic torque (N·m, positive opposing rotation). No allocation.
   double aero_loads(const Instant& at, const std::vector<StationMotion>& motion,
@@ -130,7 +132,9 @@ class BladeLoads {
     int gauss = 0;  ///< Index into BladeModel::gauss_points().
     double r_m = 0.0, weight_m = 0.0;
     double twist_rad = 0.0;
-    bool spoiler = false;  ///< Inside the blade's spoiler band.
+    /// Fraction of the station's span inside the blade's spoiler band, so the
+    /// loads (and a study's objective) vary continuously with the band's ends.
+    double spoiler_coverage = 0.0;
     aero::SectionGeometry geometry;
   };
   using LbState = aero::LeishmanBeddoesModel::State;

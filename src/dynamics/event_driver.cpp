@@ -13,20 +13,36 @@ std::string EventDriverOptions::validate() const {
     return "min_time_step_s must be positive and below max_time_step_s";
   }
   if (!(event_time_tolerance_s > 0.0)) return "event_time_tolerance_s must be positive";
+  if (!std::isfinite(step_error_tolerance)) return "step_error_tolerance must be finite";
   return scheme == Scheme::kNewmark ? newmark.validate() : "";
 }
 
 namespace {
 
+constexpr double kTarget = 0.5;
+constexpr double kGrowth = 1.5;
+
 /// One step of the chosen scheme, the two steppers behind one call.
 class Stepper {
  public:
-  explicit Stepper(const EventDriverOptions& o) : scheme_(o.scheme), newmark_(o.newmark) {}
+  explicit Stepper(const EventDriverOptions& o) : scheme_(o.scheme), newmark_(o.newmark) {
+    // Error-controlled steps: Newton converges to a hundredth of the step's
+    // error tolerance in the same measure, not to a fixed fraction of ‖q‖.
+    double& newton = newmark_.options().measure_tolerance;
+    if (o.step_error_tolerance > 0.0 && newton > 0.0) {
+      newton = std::min(newton, 0.01 * o.step_error_tolerance);
+    }
+  }
   void initialize(SecondOrderSystem& m, MotionState& s) {
     scheme_ == Scheme::kRk4 ? rk4_.initialize(m, s) : newmark_.initialize(m, s);
   }
   StepResult step(SecondOrderSystem& m, MotionState& s, double h) {
     return scheme_ == Scheme::kRk4 ? rk4_.step(m, s, h) : newmark_.step(m, s, h);
+  }
+  /// The last step's error in the model's measure, or a negative number if
+  /// there is no estimate (RK4, or a model without a measure).
+  double error(const EventModel& m) const {
+    return scheme_ == Scheme::kRk4 ? -1.0 : m.displacement_error(newmark_.local_error());
   }
 
  private:
@@ -71,6 +87,16 @@ DriverOutcome integrate(EventModel& model, MotionState& s, double t_end,
   observe(s);
   std::vector<double> g0, g1;
   MotionState trial;
+  // The error controller's proposal for the next step. It aims at half the
+  // tolerance, so the step-to-step scatter of the estimate rarely rejects a
+  // step; the bounds keep a smooth stretch from growing the step by more
+  // than kGrowth per step and an outlier from cutting it by more than 5×.
+  double h_err = options.max_time_step_s;
+  const bool controlled = options.step_error_tolerance > 0.0 && options.scheme == Scheme::kNewmark;
+  auto factor = [&](double err) {
+    const double ratio = err > 0.0 ? kTarget * options.step_error_tolerance / err : 1e3;
+    return std::clamp(std::cbrt(ratio), 0.2, kGrowth);
+  };
   auto fail = [&](std::string why) {
     out.ok = false;
     out.failure = std::move(why);
@@ -83,6 +109,7 @@ DriverOutcome integrate(EventModel& model, MotionState& s, double t_end,
     const double omega = std::max(rotor_speed(s.t), 0.0);
     double h = std::min(options.max_time_step_s, t_end - s.t);
     if (omega > 0.0) h = std::min(h, options.azimuth_step_rad / omega);
+    if (controlled) h = std::min(h, h_err);
     if (options.scheme == Scheme::kRk4) {
       if (const double w = model.max_frequency(s); w > 0.0)
         h = std::min(h, options.explicit_stability / w);
@@ -94,6 +121,16 @@ DriverOutcome integrate(EventModel& model, MotionState& s, double t_end,
       trial = s;
       r = stepper.step(model, trial, h);
       out.stats.newton_iterations += r.iterations;
+      if (r.ok && controlled) {
+        const double err = stepper.error(model);
+        const bool above_minimum = h > 2.0 * options.min_time_step_s;
+        if (err > options.step_error_tolerance && above_minimum) {
+          ++out.stats.rejected_steps;
+          h *= std::min(factor(err), 0.9);
+          continue;
+        }
+        if (err >= 0.0) h_err = h * factor(err);
+      }
       if (r.ok) break;
       ++out.stats.rejected_steps;
       h *= 0.5;

@@ -11,7 +11,13 @@
 // and lets the model switch (cross_event). This avoids the chattering a stiff
 // stop spring sampled too coarsely produces.
 //
-// Steps: h = min(Δψ / Ω(t), h_max), cut by halving on a failed step.
+// Steps: h = min(Δψ / Ω(t), h_max, h_err), cut by halving on a failed step.
+// With the implicit scheme h_err is error controlled: after each step the
+// local displacement error of Newmark's rule, e = h² (β − 1/6) (q̈ₙ₊₁ − q̈ₙ)
+// (Zienkiewicz & Xie 1991), is measured by the model (tip deflection over R,
+// hinge angles); a step whose error exceeds the tolerance is taken again
+// shorter, and the next step is h (tol/err)^(1/3) with a safety factor and
+// growth bounds. Δψ and h_max are then upper bounds, not the step.
 #pragma once
 
 #include <functional>
@@ -51,6 +57,10 @@ struct EventDriverOptions {
   double max_time_step_s = 0.005;   ///< Governs at low rotor speed.
   double min_time_step_s = 1e-8;    ///< Below this a failing step ends the run.
   double event_time_tolerance_s = 1e-6;
+  /// Newmark: largest local displacement error per step in the model's
+  /// measure (dimensionless: tip deflection / R, hinge angles in rad); ≤ 0
+  /// turns the error control off (fixed steps min(Δψ/Ω, h_max)).
+  double step_error_tolerance = 0.0;
   /// Explicit schemes: h·ω_max is kept below this (RK4 is stable to ≈ 2.78).
   double explicit_stability = 2.0;
   int max_event_iterations = 40;
@@ -59,7 +69,7 @@ struct EventDriverOptions {
 
 struct DriverStats {
   long steps = 0;
-  long rejected_steps = 0;
+  long rejected_steps = 0;  ///< Failed steps and steps over the error tolerance.
   long newton_iterations = 0;
   long events = 0;
   long impacts = 0;

@@ -32,6 +32,9 @@ class FeBladeSystem : public BladeSystem {
   int event_count() const override { return hub_.stop_count(); }
   double event(int i, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const override;
   bool cross_event(int i, MotionState& s) override;
+  double displacement_error(const Eigen::VectorXd& dq) const override {
+    return case_.model.deflection_measure(dq);
+  }
   bool begin_step(MotionState& s) override;
   void accept(const MotionState& s) override;
 

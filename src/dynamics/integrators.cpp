@@ -60,6 +60,18 @@ void NewmarkStepper::initialize(SecondOrderSystem& system, MotionState& s) {
   s.a.resize(system.size());
   system.force(s.t, s.q, s.v, f_);
   system.solve_mass(s.t, s.q, f_, s.a);
+  h_previous_ = 0.0;  // The acceleration may have jumped (an event): no extrapolation.
+}
+
+bool NewmarkStepper::converged(const SecondOrderSystem& system, double h) const {
+  const double update = options_.beta() * h * h;
+  if (options_.measure_tolerance > 0.0) {
+    // da_ is the last update of q̈; β h² da_ the change of q it made.
+    const double m = system.displacement_error(da_);
+    if (m >= 0.0) return update * m <= options_.measure_tolerance;
+  }
+  const double dq = update * da_.lpNorm<Eigen::Infinity>();
+  return dq <= options_.abs_tolerance + options_.rel_tolerance * q_.lpNorm<Eigen::Infinity>();
 }
 
 void NewmarkStepper::predict(const MotionState& s, double h, const Eigen::VectorXd& a_next) {
@@ -78,7 +90,12 @@ StepResult NewmarkStepper::step(SecondOrderSystem& system, MotionState& s, doubl
   ma_.resize(n);
   man_.resize(n);
   da_.resize(n);
-  a_ = s.a;  // Predictor: constant acceleration.
+  // Predictor: the acceleration extrapolated linearly from the last step
+  // (constant after a restart), which saves an iteration on smooth motion.
+  a_ = s.a;
+  if (h_previous_ > 0.0 && s.t == t_previous_end_ && a_previous_.size() == n) {
+    a_ += (h / h_previous_) * (s.a - a_previous_);
+  }
   system.mass_times(s.t, s.q, s.a, man_);
   StepResult result;
   for (int it = 1; it <= options_.max_iterations; ++it) {
@@ -93,9 +110,12 @@ StepResult NewmarkStepper::step(SecondOrderSystem& system, MotionState& s, doubl
     a_ -= da_;
     result.iterations = it;
     if (!a_.allFinite()) break;
-    const double dq = beta * h * h * da_.lpNorm<Eigen::Infinity>();
     predict(s, h, a_);
-    if (dq <= options_.abs_tolerance + options_.rel_tolerance * q_.lpNorm<Eigen::Infinity>()) {
+    if (converged(system, h)) {
+      error_ = (h * h * (beta - 1.0 / 6.0)) * (a_ - s.a);
+      a_previous_ = s.a;
+      h_previous_ = h;
+      t_previous_end_ = t_next;
       s.q = q_;
       s.v = v_;
       s.a = a_;

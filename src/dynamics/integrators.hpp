@@ -46,6 +46,13 @@ struct NewmarkOptions {
   /// Converged when ‖Δq‖∞ ≤ abs_tolerance + rel_tolerance ‖q‖∞.
   double abs_tolerance = 1e-8;
   double rel_tolerance = 1e-6;
+  /// If positive and the system has an accuracy measure: converged when the
+  /// last update β h² Δq̈ measures at most this (replaces the two above).
+  /// For the blade systems the measure is the tip deflection over R and the
+  /// hinge angles (rad): 1e-6 is 0.0001 %R, a thousandth of the accuracy the
+  /// metrics are reported to, where ‖q‖-relative tolerances on modal
+  /// amplitudes asked for a hundred times more (one Newton iteration per step).
+  double measure_tolerance = 1e-6;
   /// Refactor the tangent every iteration (full Newton) or once per step.
   bool full_newton = true;
 
@@ -63,11 +70,21 @@ class NewmarkStepper {
   /// Sets s.a from equilibrium M a = F at (t, q, v).
   void initialize(SecondOrderSystem& system, MotionState& s);
   const NewmarkOptions& options() const { return options_; }
+  NewmarkOptions& options() { return options_; }
+  /// The local displacement error of the last successful step,
+  /// h² (β − 1/6) (q̈ₙ₊₁ − q̈ₙ) (Zienkiewicz & Xie 1991).
+  const Eigen::VectorXd& local_error() const { return error_; }
 
  private:
   void predict(const MotionState& s, double h, const Eigen::VectorXd& a_next);
+  bool converged(const SecondOrderSystem& system, double h) const;
   NewmarkOptions options_;
-  Eigen::VectorXd a_, q_, v_, r_, f_, ma_, da_, man_;
+  Eigen::VectorXd a_, q_, v_, r_, f_, ma_, da_, man_, error_;
+  // The last successful step's start acceleration, length and end time: a
+  // step that starts where it ended extrapolates the acceleration linearly
+  // (a re-taken step, or one after initialize, predicts it constant).
+  Eigen::VectorXd a_previous_;
+  double h_previous_ = 0.0, t_previous_end_ = 0.0;
 };
 
 }  // namespace bladesail::dynamics

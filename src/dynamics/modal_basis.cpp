@@ -163,6 +163,12 @@ ModalSpace project(const structure::BladeModel& model, structure::ModeSet set,
     if (offset)
       s.coriolis_b.col(k) = phi.transpose() * (model.coriolis_force(u, phi.col(k), 1.0) - lin);
   }
+  s.coriolis_a_stacked.resize(m, m * m);
+  for (Eigen::Index k = 0; k < m; ++k)
+    s.coriolis_a_stacked.middleCols(k * m, m) = s.coriolis_a[static_cast<std::size_t>(k)];
+  const structure::RootDofs& root = model.root_dofs();
+  if (root.flap_hinge) s.flap_hinge_row = phi.row(*root.flap_hinge).transpose();
+  if (root.lag_hinge) s.lag_hinge_row = phi.row(*root.lag_hinge).transpose();
   s.modes = std::move(set);
   return s;
 }

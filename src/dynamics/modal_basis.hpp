@@ -44,7 +44,12 @@ struct ModalSpace {
   /// Coriolis force, bilinear in (q, q̇) and linear in Ω: at Ω = 1,
   /// Φᵀ F_C(Φp + β_s u, Φṗ) = Σ_k ṗ_k (A_k p + β_s b_k + c_k) (c: precone).
   std::vector<Eigen::MatrixXd> coriolis_a;
+  /// [A_0 A_1 … A_{m−1}] (m × m²): Σ_k ṗ_k A_k p = A (ṗ ⊗ p) in one product.
+  Eigen::MatrixXd coriolis_a_stacked;
   Eigen::MatrixXd coriolis_b, coriolis_c;  ///< Columns b_k, c_k.
+  /// The rows of the mode shapes at the flap and lag hinge dofs, contiguous
+  /// (hinge angle = row · p); empty without that hinge.
+  Eigen::VectorXd flap_hinge_row, lag_hinge_row;
 
   /// The same projections on the rigid flap rotation u instead of Φ (the
   /// cantilevered set): the moment the clamp exerts on the blade is the

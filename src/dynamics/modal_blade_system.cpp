@@ -50,10 +50,15 @@ void ModalBladeSystem::solve_mass(double, const Eigen::VectorXd&, const Eigen::V
   out = rhs;
 }
 
+const Eigen::VectorXd& ModalBladeSystem::hinge_row(int dof) const {
+  const ModalSpace& sp = space();
+  return dof == case_.model.root_dofs().flap_hinge ? sp.flap_hinge_row : sp.lag_hinge_row;
+}
+
 structure::HingeState ModalBladeSystem::hinge_state(int dof, const Eigen::VectorXd& p,
                                                     const Eigen::VectorXd& pd) const {
-  const ModalSpace& sp = space();
-  double angle = sp.modes.shapes.row(dof).dot(p), rate = sp.modes.shapes.row(dof).dot(pd);
+  const Eigen::VectorXd& row = hinge_row(dof);
+  double angle = row.dot(p), rate = row.dot(pd);
   if (clamped_) angle += offset() * basis_.rigid_flap[dof];
   return {angle, rate};
 }
@@ -84,9 +89,10 @@ void ModalBladeSystem::modal_force(const Instant& at, const Eigen::VectorXd& p,
   // Coriolis: Ω Σ_k ṗ_k (A_k p + β_s b_k + c_k).
   coriolis_.noalias() = sp.coriolis_c * pd;
   if (clamped_) coriolis_.noalias() += beta_s * (sp.coriolis_b * pd);
-  for (Eigen::Index k = 0; k < pd.size(); ++k) {
-    coriolis_.noalias() += pd[k] * (sp.coriolis_a[static_cast<std::size_t>(k)] * p);
-  }
+  const Eigen::Index m = p.size();
+  kron_.resize(m * m);
+  for (Eigen::Index k = 0; k < m; ++k) kron_.segment(k * m, m) = pd[k] * p;
+  coriolis_.noalias() += sp.coriolis_a_stacked * kron_;
   out += omega * coriolis_;
   if (case_.has_aero() && !motion_.empty()) {
     station_motion(p, pd);
@@ -106,7 +112,7 @@ void ModalBladeSystem::modal_force(const Instant& at, const Eigen::VectorXd& p,
   const HingeTangent t = hub_.add_moments(at, q_, v_, f_);
   if (tangent) *tangent = t;
   for (const auto& dof : {root.flap_hinge, root.lag_hinge}) {
-    if (dof) out += f_[*dof] * sp.modes.shapes.row(*dof).transpose();
+    if (dof) out += f_[*dof] * hinge_row(*dof);
   }
 }
 
@@ -140,20 +146,23 @@ void ModalBladeSystem::factor_tangent(double t, const Eigen::VectorXd& p, const 
   const Instant at = instant_at(case_, t);
   const ModalSpace& sp = space();
   const double w2 = at.omega_rad_per_s * at.omega_rad_per_s;
-  Eigen::MatrixXd s = c_q * (sp.k0 + w2 * sp.k2);
-  s.diagonal().array() += c_m;
+  // Formed in a member workspace: no allocation per factorization.
+  tangent_ = sp.k0;
+  tangent_ += w2 * sp.k2;
+  tangent_ *= c_q;
+  tangent_.diagonal().array() += c_m;
   const structure::RootDofs& root = case_.model.root_dofs();
   load_hinge_entries(p, pd);
   const HingeTangent h = hub_.add_moments(at, q_, v_, f_);
   if (root.flap_hinge && !clamped_) {
-    const Eigen::VectorXd row = sp.modes.shapes.row(*root.flap_hinge).transpose();
-    s += (c_q * h.k_beta + c_v * h.c_beta) * row * row.transpose();
+    const Eigen::VectorXd& row = sp.flap_hinge_row;
+    tangent_.noalias() += (c_q * h.k_beta + c_v * h.c_beta) * row * row.transpose();
   }
   if (root.lag_hinge) {
-    const Eigen::VectorXd row = sp.modes.shapes.row(*root.lag_hinge).transpose();
-    s += (c_q * h.k_zeta + c_v * h.c_zeta) * row * row.transpose();
+    const Eigen::VectorXd& row = sp.lag_hinge_row;
+    tangent_.noalias() += (c_q * h.k_zeta + c_v * h.c_zeta) * row * row.transpose();
   }
-  lu_.compute(s);
+  lu_.compute(tangent_);
 }
 
 void ModalBladeSystem::solve_tangent(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) {
@@ -289,6 +298,11 @@ double ModalBladeSystem::max_frequency(const MotionState& s) const {
   return std::sqrt(std::max(lambda, 0.0)) + damping;
 }
 
+double ModalBladeSystem::displacement_error(const Eigen::VectorXd& dp) const {
+  error_physical_.noalias() = space().modes.shapes * dp;
+  return case_.model.deflection_measure(error_physical_);
+}
+
 BladeSample ModalBladeSystem::sample(const MotionState& s) const {
   Eigen::VectorXd q, v;
   physical(s, q, v);
@@ -298,11 +312,10 @@ BladeSample ModalBladeSystem::sample(const MotionState& s) const {
 }
 
 double ModalBladeSystem::aero_torque_at(const MotionState& s) {
-  Eigen::VectorXd q, v;
-  physical(s, q, v);
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(case_.model.size());
-  loads_.add(instant_at(case_, s.t), q, v, f);
-  return loads_.aero_torque_N_m();
+  if (!case_.has_aero() || motion_.empty()) return 0.0;
+  // On the modal strips, as the modal force evaluates the loads.
+  station_motion(s.q, s.v);
+  return loads_.aero_loads(instant_at(case_, s.t), motion_, station_loads_);
 }
 
 }  // namespace bladesail::dynamics

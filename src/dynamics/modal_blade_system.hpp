@@ -50,6 +50,7 @@ class ModalBladeSystem : public BladeSystem {
   /// (a bound by Weyl's inequality; ModalSpace::max_stiffness_eigenvalue),
   /// plus the hinge dampers' Σ c |φ_hinge|² (which bounds the overdamped roots).
   double max_frequency(const MotionState& s) const override;
+  double displacement_error(const Eigen::VectorXd& dp) const override;
 
   BladeSample sample(const MotionState& s) const override;
   double aero_torque_at(const MotionState& s) override;
@@ -75,6 +76,8 @@ class ModalBladeSystem : public BladeSystem {
   /// clears f_ there): the hinge elements read only those entries.
   void load_hinge_entries(const Eigen::VectorXd& p, const Eigen::VectorXd& pd) const;
   /// Hinge angle and rate of a hinge dof (with the stop offset).
+  /// The active space's mode-shape row at hinge dof `dof`.
+  const Eigen::VectorXd& hinge_row(int dof) const;
   structure::HingeState hinge_state(int dof, const Eigen::VectorXd& p,
                                     const Eigen::VectorXd& pd) const;
   /// Moment the clamp exerts on the blade at the flap hinge (positive up).
@@ -98,6 +101,9 @@ class ModalBladeSystem : public BladeSystem {
   mutable std::vector<StationMotion> motion_;  // Per aerodynamic station.
   mutable std::vector<structure::SectionLoad> station_loads_;
   mutable Eigen::VectorXd station_values_, station_rates_, load_values_, coriolis_;
+  mutable Eigen::VectorXd error_physical_;  // displacement_error's Φ dp.
+  mutable Eigen::VectorXd kron_;            // ṗ ⊗ p of the Coriolis product.
+  Eigen::MatrixXd tangent_;                 // factor_tangent's workspace.
 };
 
 }  // namespace bladesail::dynamics

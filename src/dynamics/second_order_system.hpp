@@ -35,6 +35,10 @@ class SecondOrderSystem {
                               double c_m, double c_v, double c_q) = 0;
   /// out = S⁻¹ rhs with the last factorization.
   virtual void solve_tangent(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) = 0;
+  /// Size of a displacement error dq (in this system's coordinates) in the
+  /// model's own measure of accuracy (error-controlled steps, Newton
+  /// convergence); negative if the model has none.
+  virtual double displacement_error(const Eigen::VectorXd&) const { return -1.0; }
 };
 
 /// The state of a second-order system at one instant.

@@ -19,6 +19,15 @@ Node solver_schema() {
                    5.0),
           optional("max_time_step_s",
                    number("Largest time step (governs at low rotor speed).").positive(), 0.005),
+          optional("step_error_tolerance",
+                   number("Newmark and Bossak: largest local error per step in the tip "
+                          "deflection over R and the hinge angles (rad); steps grow and shrink "
+                          "to hold it, below the azimuth step and max_time_step_s. 0 turns the "
+                          "error control off (fixed steps).")
+                       .at_least(0.0)
+                       .at_most(0.01)
+                       .dimensionless(),
+                   0.0),
           optional("modes",
                    integer("Natural modes retained in modal space (the hinged set also carries "
                            "the static correction of each hinge moment).")

@@ -467,4 +467,13 @@ double BladeModel::tip_flap_m(const Eigen::VectorXd& q) const {
   return displacement_at(q, radius_).w_m + hub_.precone_rad * (radius_ - cone_origin_m_);
 }
 
+double BladeModel::deflection_measure(const Eigen::VectorXd& dq) const {
+  const SectionDisplacement tip = displacement_at(dq, radius_);
+  double m = std::max(std::abs(tip.w_m), std::abs(tip.v_m)) / radius_;
+  for (const auto& dof : {root_dofs_.flap_hinge, root_dofs_.lag_hinge}) {
+    if (dof) m = std::max(m, std::abs(dq[*dof]));
+  }
+  return m;
+}
+
 }  // namespace bladesail::structure

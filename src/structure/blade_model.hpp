@@ -157,6 +157,10 @@ class BladeModel {
   double tip_flap_pct_radius(const Eigen::VectorXd& q) const {
     return 100.0 * tip_flap_m(q) / radius_;
   }
+  /// Size of a displacement increment dq in the blade-sailing metrics: the
+  /// largest of the tip's flap and lag displacement over R and the hinge
+  /// angles (rad), which a hinge rotation moves alike. Dimensionless.
+  double deflection_measure(const Eigen::VectorXd& dq) const;
 
  private:
   void build_dof_map();

@@ -176,6 +176,41 @@ TEST(Devices, DeployedSpoilerRaisesTheReportedRotorTorque) {
   EXPECT_TRUE(spoiled.metrics_json()["rotor_aero_torque_N_m"]["max"].is_object());
 }
 
+TEST(Devices, SpoilerBandEndsAreResolvedWithinAStrip) {
+  // A study moves the band's ends continuously, so the quadrature must see
+  // the band's length, not the count of strip midpoints inside it: with 20
+  // strips the spoiled span is exactly the band's length for ends anywhere
+  // in a strip, and the rotor torque changes when the start moves by a
+  // quarter of a strip (a midpoint rule held it constant).
+  const rotor::Rotor plain = aero_blade();
+  const analysis::Case c = aero_case(plain);
+  const double r0 = std::max(plain.blade.root_cutout_m, plain.hub.blade_root_m());
+  const double strip = (plain.hub.radius_m - r0) / 20.0;
+  const double start = r0 + 13.1 * strip;  // Inside strip 13, off its midpoint.
+  for (const double shift : {0.0, 0.25, 0.5, 0.8}) {
+    rotor::Rotor banded = plain;
+    banded.blade.spoiler =
+        rotor::SpoilerBand{start + shift * strip, plain.hub.radius_m - 0.3 * strip};
+    const structure::BladeModel model(banded);
+    const dynamics::BladeCase bc = testing::blade_case(banded, model, c);
+    const dynamics::BladeLoads loads(bc, dynamics::strip_stations(banded, 20));
+    EXPECT_NEAR(loads.spoiled_span_m(),
+                banded.blade.spoiler->r_end_m - banded.blade.spoiler->r_start_m, 1e-12);
+  }
+  analysis::Case deployed = c;
+  deployed.operation.controls.spoiler_fraction = operation::Schedule(1.0);
+  std::vector<double> torque;
+  for (const double shift : {0.0, 0.25}) {
+    rotor::Rotor banded = plain;
+    banded.blade.spoiler = rotor::SpoilerBand{start + shift * strip, plain.hub.radius_m};
+    const analysis::Result r = analysis::simulate(banded, deployed, coarse());
+    ASSERT_TRUE(r.ok) << r.failure;
+    torque.push_back(r.rotor_aero_torque_N_m.max().value);
+  }
+  EXPECT_GT(std::abs(torque[1] - torque[0]), 1e-6 * std::abs(torque[0]))
+      << "torque " << torque[0] << " and " << torque[1] << " N m";
+}
+
 TEST(Devices, CollectiveScheduleEqualToAConstantReproducesTheConstantRun) {
   // A linear 0 → 60 %NR run-up in 2 s; the collective as a constant and as a
   // schedule against rotor speed holding the same value: bitwise equal metrics.

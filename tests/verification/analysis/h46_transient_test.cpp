@@ -160,6 +160,34 @@ void expect_order(analysis::SolutionSpace space, dynamics::Scheme scheme, double
   }
 }
 
+TEST(H46Transient, ErrorControlledStepsConvergeAtTheRateTheirOrderGives) {
+  // Newmark's local error is O(h³), so holding it to a tolerance ε gives
+  // steps h ∝ ε^(1/3) and a global error ∝ h² ∝ ε^(2/3): a hundredfold
+  // tighter tolerance takes about 100^(1/3) = 4.6 times the steps and cuts
+  // the error about 100^(2/3) = 21.5 times. Reference: fixed 0.25° steps.
+  const double reference =
+      tip_after(analysis::SolutionSpace::kModal, dynamics::Scheme::kNewmark, 0.25);
+  auto run = [&](double tolerance, long& steps) {
+    analysis::LoadedCase lc = h46_example(1.0);
+    testing::make_smooth_problem(lc);
+    lc.solver.driver.azimuth_step_rad = units::deg(30.0);  // The schema's largest.
+    lc.solver.driver.max_time_step_s = 1.0;
+    lc.solver.driver.step_error_tolerance = tolerance;
+    const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
+    EXPECT_TRUE(r.ok) << r.failure;
+    steps = r.statistics.steps;
+    return std::abs(r.blades[0].tip_flap().min().value - reference);
+  };
+  long coarse_steps = 0, fine_steps = 0;
+  const double coarse = run(1e-4, coarse_steps), fine = run(1e-6, fine_steps);
+  std::printf("error %.3e %%R in %ld steps, %.3e %%R in %ld steps\n", coarse, coarse_steps, fine,
+              fine_steps);
+  const double step_ratio = static_cast<double>(fine_steps) / static_cast<double>(coarse_steps);
+  EXPECT_GT(step_ratio, 3.0);
+  EXPECT_LT(step_ratio, 7.0);
+  EXPECT_GT(coarse / fine, 10.0);
+}
+
 TEST(H46Transient, ConvergesAtTheSchemesOrder) {
   expect_order(analysis::SolutionSpace::kModal, dynamics::Scheme::kNewmark, 2.0, 4.0);
   expect_order(analysis::SolutionSpace::kFull, dynamics::Scheme::kNewmark, 2.0, 4.0);

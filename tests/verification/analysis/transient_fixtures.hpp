@@ -49,6 +49,7 @@ inline operation::Operation constant_speed(double fraction, double duration_s) {
 inline void tight_newton(dynamics::EventDriverOptions& o) {
   o.newmark.abs_tolerance = 1e-10;
   o.newmark.rel_tolerance = 1e-9;
+  o.newmark.measure_tolerance = 0.0;  // The two above, not the default measure.
 }
 
 /// A vacuum case (no aerodynamics) at constant speed.
