@@ -35,7 +35,7 @@ struct SolverOptions {
   SolutionSpace space = SolutionSpace::kModal;
   dynamics::EventDriverOptions driver;
   int modes = 8;
-  int aero_stations = 20;  ///< Modal spaces: midpoint strips of the aerodynamic span.
+  int aero_stations = 10;  ///< Modal spaces: Gauss points over the aerodynamic span.
   double modal_reference_fraction = 1.0;  ///< Ω_ref/Ω₀ of the mode sets.
   int threads = 1;                        ///< Blades run in parallel on up to this many threads.
   /// Empty if valid, else what is wrong.

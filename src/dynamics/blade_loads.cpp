@@ -41,7 +41,10 @@ std::vector<AeroStation> gauss_stations(const structure::BladeModel& model,
   const auto& gauss = model.gauss_points();
   for (std::size_t i = 0; i < gauss.size(); ++i) {
     if (gauss[i].r_m >= rotor.blade.root_cutout_m) {
-      out.push_back({gauss[i].r_m, gauss[i].weight_m, static_cast<int>(i)});
+      // Its share of the span, centred on it (the elements' Gauss points are
+      // spaced so that these nearly tile it).
+      const double r = gauss[i].r_m, w = gauss[i].weight_m;
+      out.push_back({r, w, r - 0.5 * w, r + 0.5 * w, static_cast<int>(i)});
     }
   }
   return out;
@@ -49,9 +52,40 @@ std::vector<AeroStation> gauss_stations(const structure::BladeModel& model,
 
 std::vector<AeroStation> strip_stations(const rotor::Rotor& rotor, int count) {
   const double r0 = std::max(rotor.blade.root_cutout_m, rotor.hub.blade_root_m());
-  const double width = (rotor.hub.radius_m - r0) / count;
+  const double radius = rotor.hub.radius_m;
+  // Pieces between the span's ends and the band's ends inside it.
+  std::vector<double> edges{r0};
+  if (const auto& band = rotor.blade.spoiler) {
+    for (const double e : {band->r_start_m, band->r_end_m}) {
+      if (e > edges.back() && e < radius) edges.push_back(e);
+    }
+  }
+  edges.push_back(radius);
+  // Panels per piece in proportion to its length, at least one each; the
+  // rounding remainder goes to the longest pieces.
+  const int total = std::max((count + 1) / 2, static_cast<int>(edges.size()) - 1);
+  const std::size_t pieces = edges.size() - 1;
+  std::vector<int> panels(pieces, 1);
+  for (int assigned = static_cast<int>(pieces); assigned < total; ++assigned) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < pieces; ++k) {
+      if ((edges[k + 1] - edges[k]) / panels[k] > (edges[best + 1] - edges[best]) / panels[best])
+        best = k;
+    }
+    ++panels[best];
+  }
+  // Two Gauss points at the panel centre ± w/(2√3), weight w/2 each; each
+  // stands for its half of the panel.
+  const double g = 0.5 / std::sqrt(3.0);
   std::vector<AeroStation> out;
-  for (int i = 0; i < count; ++i) out.push_back({r0 + (i + 0.5) * width, width, -1});
+  for (std::size_t k = 0; k < pieces; ++k) {
+    const double w = (edges[k + 1] - edges[k]) / panels[k];
+    for (int i = 0; i < panels[k]; ++i) {
+      const double lo = edges[k] + i * w, c = lo + 0.5 * w;
+      out.push_back({c - g * w, 0.5 * w, lo, c, -1});
+      out.push_back({c + g * w, 0.5 * w, c, lo + w, -1});
+    }
+  }
   return out;
 }
 
@@ -65,11 +99,9 @@ BladeLoads::BladeLoads(const BladeCase& c, std::vector<AeroStation> stations) : 
     st.weight_m = a.weight_m;
     st.twist_rad = s.twist_rad;
     const auto& band = c.rotor.blade.spoiler;
-    if (band && a.weight_m > 0.0) {
-      // The station stands for the span r ± w/2 (a strip, or a Gauss point's share).
-      const double lo = std::max(a.r_m - 0.5 * a.weight_m, band->r_start_m);
-      const double hi = std::min(a.r_m + 0.5 * a.weight_m, band->r_end_m);
-      st.spoiler_coverage = std::clamp((hi - lo) / a.weight_m, 0.0, 1.0);
+    if (band && a.hi_m > a.lo_m) {
+      const double lo = std::max(a.lo_m, band->r_start_m), hi = std::min(a.hi_m, band->r_end_m);
+      st.spoiler_coverage = std::clamp((hi - lo) / (a.hi_m - a.lo_m), 0.0, 1.0);
     }
     st.geometry.chord_m = s.chord_m;
     // The aerodynamic centre (quarter chord) lies aero_offset_m ahead of the elastic axis.

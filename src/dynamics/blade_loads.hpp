@@ -77,19 +77,26 @@ operation::RotorSpeedSample rotor_speed_at(const BladeCase& c, double t_s);
 /// azimuth and controls, all the hinge elements read.
 Instant hinge_instant_at(const BladeCase& c, double t_s);
 
-/// A point of the aerodynamic quadrature: radius, span weight and, for the
-/// full FE space, the BladeModel Gauss point it coincides with.
+/// A point of the aerodynamic quadrature: radius, span weight, the span
+/// [lo_m, hi_m] it stands for (of length weight_m; the stations' spans tile
+/// the aerodynamic span) and, for the full FE space, the BladeModel Gauss
+/// point it coincides with.
 struct AeroStation {
   double r_m = 0.0;
   double weight_m = 0.0;
+  double lo_m = 0.0, hi_m = 0.0;
   int gauss = -1;
 };
 
 /// The FE Gauss points outboard of the root cutout (full FE space).
 std::vector<AeroStation> gauss_stations(const structure::BladeModel& model,
                                         const rotor::Rotor& rotor);
-/// `count` equal strips over the aerodynamic span, evaluated at their
-/// midpoints (modal spaces: the midpoint rule, independent of the FE mesh).
+/// The modal spaces' quadrature of the aerodynamic span, independent of the
+/// FE mesh: two-point Gauss–Legendre on equal panels (fourth order on smooth
+/// loads), `count` points (rounded up to even). The spoiler band's ends are
+/// panel edges, so the loads are smooth on every panel: the rule keeps its
+/// order with a band, and the points move continuously with the band's ends
+/// (a study's objective stays continuous in them).
 std::vector<AeroStation> strip_stations(const rotor::Rotor& rotor, int count);
 
 /// Motion of the elastic axis at one aerodynamic station.

@@ -143,8 +143,17 @@ void ModalBladeSystem::force(double t, const Eigen::VectorXd& p, const Eigen::Ve
 
 void ModalBladeSystem::factor_tangent(double t, const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
                                       double c_m, double c_v, double c_q) {
-  const Instant at = instant_at(case_, t);
+  const Instant at = hinge_instant_at(case_, t);
   const ModalSpace& sp = space();
+  load_hinge_entries(p, pd);
+  const HingeTangent h = hub_.add_moments(at, q_, v_, f_);
+  if (factored_ && factored_->space == &sp && factored_->t == t && factored_->c_m == c_m &&
+      factored_->c_v == c_v && factored_->c_q == c_q && factored_->hinge.k_beta == h.k_beta &&
+      factored_->hinge.c_beta == h.c_beta && factored_->hinge.k_zeta == h.k_zeta &&
+      factored_->hinge.c_zeta == h.c_zeta) {
+    return;  // The same matrix as the last factorization.
+  }
+  factored_ = Factored{&sp, t, c_m, c_v, c_q, h};
   const double w2 = at.omega_rad_per_s * at.omega_rad_per_s;
   // Formed in a member workspace: no allocation per factorization.
   tangent_ = sp.k0;
@@ -152,8 +161,6 @@ void ModalBladeSystem::factor_tangent(double t, const Eigen::VectorXd& p, const 
   tangent_ *= c_q;
   tangent_.diagonal().array() += c_m;
   const structure::RootDofs& root = case_.model.root_dofs();
-  load_hinge_entries(p, pd);
-  const HingeTangent h = hub_.add_moments(at, q_, v_, f_);
   if (root.flap_hinge && !clamped_) {
     const Eigen::VectorXd& row = sp.flap_hinge_row;
     tangent_.noalias() += (c_q * h.k_beta + c_v * h.c_beta) * row * row.transpose();
@@ -162,11 +169,17 @@ void ModalBladeSystem::factor_tangent(double t, const Eigen::VectorXd& p, const 
     const Eigen::VectorXd& row = sp.lag_hinge_row;
     tangent_.noalias() += (c_q * h.k_zeta + c_v * h.c_zeta) * row * row.transpose();
   }
-  lu_.compute(tangent_);
+  llt_.compute(tangent_);
+  use_lu_ = llt_.info() != Eigen::Success;
+  if (use_lu_) lu_.compute(tangent_);
 }
 
 void ModalBladeSystem::solve_tangent(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) {
-  out = lu_.solve(rhs);
+  if (use_lu_) {
+    out = lu_.solve(rhs);
+  } else {
+    out = llt_.solve(rhs);
+  }
 }
 
 double ModalBladeSystem::reaction(double t, const Eigen::VectorXd& p,

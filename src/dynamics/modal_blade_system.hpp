@@ -96,7 +96,20 @@ class ModalBladeSystem : public BladeSystem {
   Eigen::VectorXd lag_row_hinged_, lag_row_cantilevered_;  // Φᵀ ℓ of each set.
   std::optional<int> clamped_;  ///< Index of the stop (hub_) the blade rests on.
   long swaps_ = 0;
+  // The tangent is symmetric, and positive definite unless a softening
+  // hinge element outweighs the mass and stiffness: Cholesky, with LU for
+  // that case. `factored_` holds what the factorization was formed from, so
+  // a Newton iteration whose hinge tangent did not change reuses it (the
+  // same matrix).
+  Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  bool use_lu_ = false;
+  struct Factored {
+    const ModalSpace* space = nullptr;
+    double t = 0.0, c_m = 0.0, c_v = 0.0, c_q = 0.0;
+    HingeTangent hinge;
+  };
+  std::optional<Factored> factored_;
   mutable Eigen::VectorXd q_, v_, f_;          // Full-space scratch (hinge dofs only).
   mutable std::vector<StationMotion> motion_;  // Per aerodynamic station.
   mutable std::vector<structure::SectionLoad> station_loads_;

@@ -34,10 +34,12 @@ Node solver_schema() {
                        .in_range(1, 60),
                    8),
           optional("aero_stations",
-                   integer("Modal spaces: aerodynamic strips over the span (midpoint rule); the "
-                           "full FE space uses its Gauss points.")
+                   integer("Modal spaces: aerodynamic quadrature points over the span "
+                           "(two-point Gauss on equal panels whose edges include the spoiler "
+                           "band's ends; odd counts round up); the full FE space uses its "
+                           "elements' Gauss points.")
                        .in_range(4, 200),
-                   20),
+                   10),
           optional("modal_reference_speed_pct",
                    number("Rotor speed at which the mode sets are computed (modal spaces).")
                        .in_range(0.0, 150.0),

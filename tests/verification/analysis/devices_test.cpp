@@ -140,19 +140,28 @@ analysis::SolverOptions coarse() {
 }
 
 TEST(Devices, SpoilerBandAtFractionZeroChangesNothing) {
-  // Same case with and without a spoiler band on the outer 15 %R; the band's
-  // deployment fraction is 0 (unscheduled, then scheduled to 0): bitwise the
-  // same metrics.
+  // Same case with and without a spoiler band on the outer 15 %R at
+  // deployment fraction 0. Unscheduled and scheduled to 0 on the banded
+  // rotor: bitwise the same metrics. Against the plain rotor the only
+  // difference is the quadrature, whose panels the band's start splits:
+  // within its error (10 points: 2e-4 on the H-46 peaks; asserted 1e-3).
   const rotor::Rotor plain = aero_blade();
   rotor::Rotor banded = plain;
   banded.blade.spoiler = rotor::SpoilerBand{0.85 * plain.hub.radius_m, plain.hub.radius_m};
   const analysis::Case c = aero_case(plain);
-  const std::string reference = metrics_without_timing(analysis::simulate(plain, c, coarse()));
-  EXPECT_EQ(metrics_without_timing(analysis::simulate(banded, c, coarse())), reference);
+  const analysis::Result base = analysis::simulate(plain, c, coarse());
+  const analysis::Result unscheduled = analysis::simulate(banded, c, coarse());
+  ASSERT_TRUE(base.ok && unscheduled.ok);
+  const double scale = 1e-3 * base.max_up_tip_pct_R();
+  EXPECT_NEAR(unscheduled.blades[0].tip_flap().max().value, base.blades[0].tip_flap().max().value,
+              scale);
+  EXPECT_NEAR(unscheduled.blades[0].tip_flap().min().value, base.blades[0].tip_flap().min().value,
+              scale);
   analysis::Case zero = c;
   zero.operation.controls.spoiler_fraction =
       operation::Schedule(operation::Schedule::Against::kRotorSpeedPct, {0.0, 100.0}, {0.0, 0.0});
-  EXPECT_EQ(metrics_without_timing(analysis::simulate(banded, zero, coarse())), reference);
+  EXPECT_EQ(metrics_without_timing(analysis::simulate(banded, zero, coarse())),
+            metrics_without_timing(unscheduled));
 }
 
 TEST(Devices, DeployedSpoilerRaisesTheReportedRotorTorque) {
@@ -176,26 +185,29 @@ TEST(Devices, DeployedSpoilerRaisesTheReportedRotorTorque) {
   EXPECT_TRUE(spoiled.metrics_json()["rotor_aero_torque_N_m"]["max"].is_object());
 }
 
-TEST(Devices, SpoilerBandEndsAreResolvedWithinAStrip) {
+TEST(Devices, SpoilerBandEndsAreQuadratureEdges) {
   // A study moves the band's ends continuously, so the quadrature must see
-  // the band's length, not the count of strip midpoints inside it: with 20
-  // strips the spoiled span is exactly the band's length for ends anywhere
-  // in a strip, and the rotor torque changes when the start moves by a
-  // quarter of a strip (a midpoint rule held it constant).
+  // the band's length wherever its ends are: they are panel edges, so the
+  // spoiled span is exactly the band's length (each point lies wholly
+  // inside or outside the band), at 10 and 20 points, and the rotor torque
+  // changes when the start moves by a fraction of a panel (a midpoint rule
+  // over fixed strips held it constant).
   const rotor::Rotor plain = aero_blade();
   const analysis::Case c = aero_case(plain);
   const double r0 = std::max(plain.blade.root_cutout_m, plain.hub.blade_root_m());
   const double strip = (plain.hub.radius_m - r0) / 20.0;
-  const double start = r0 + 13.1 * strip;  // Inside strip 13, off its midpoint.
-  for (const double shift : {0.0, 0.25, 0.5, 0.8}) {
-    rotor::Rotor banded = plain;
-    banded.blade.spoiler =
-        rotor::SpoilerBand{start + shift * strip, plain.hub.radius_m - 0.3 * strip};
-    const structure::BladeModel model(banded);
-    const dynamics::BladeCase bc = testing::blade_case(banded, model, c);
-    const dynamics::BladeLoads loads(bc, dynamics::strip_stations(banded, 20));
-    EXPECT_NEAR(loads.spoiled_span_m(),
-                banded.blade.spoiler->r_end_m - banded.blade.spoiler->r_start_m, 1e-12);
+  const double start = r0 + 13.1 * strip;
+  for (const int points : {10, 20}) {
+    for (const double shift : {0.0, 0.25, 0.5, 0.8}) {
+      rotor::Rotor banded = plain;
+      banded.blade.spoiler =
+          rotor::SpoilerBand{start + shift * strip, plain.hub.radius_m - 0.3 * strip};
+      const structure::BladeModel model(banded);
+      const dynamics::BladeCase bc = testing::blade_case(banded, model, c);
+      const dynamics::BladeLoads loads(bc, dynamics::strip_stations(banded, points));
+      EXPECT_NEAR(loads.spoiled_span_m(),
+                  banded.blade.spoiler->r_end_m - banded.blade.spoiler->r_start_m, 1e-12);
+    }
   }
   analysis::Case deployed = c;
   deployed.operation.controls.spoiler_fraction = operation::Schedule(1.0);

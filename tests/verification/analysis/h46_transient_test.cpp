@@ -81,7 +81,10 @@ TEST(H46Transient, DefaultModalSpaceAgreesWithTheFullSpaceAndImpactsMeanTheSame)
 TEST(H46Transient, EveryBundledRotorRunsTheEngagementAsBaselined) {
   // The first 8 s of the example (the sailing peaks come at 4-6 s) with each
   // bundled rotor in place of the H-46, default solver. A regression baseline
-  // (recorded 16 Dec 2026, third session, after issue #11's changes): the
+  // (recorded 16 Dec 2026 after issue #11's changes; re-recorded 17 Dec 2026
+  // for the default aerodynamic quadrature, 10 Gauss points instead of 20
+  // midpoint strips: the peaks moved by at most 0.08 %, toward the 80-point
+  // answer where that was checked, docs/theory/transient.md): the
   // tolerance, 0.5 %, is far above what a compiler or library change does to
   // these deterministic runs (≈ 1e-6, more only if it moves a stop contact)
   // and half the default's stated accuracy (1 % against the refined
@@ -94,8 +97,8 @@ TEST(H46Transient, EveryBundledRotorRunsTheEngagementAsBaselined) {
     double max_down_pct_R, max_up_pct_R;
   };
   for (const Baseline& b :
-       {Baseline{"h46", 11.6603, 12.5637}, Baseline{"baseline", 13.5516, 12.5673},
-        Baseline{"h46_flap_damper", 8.4897, 12.2650}, Baseline{"h46_spoiler", 11.6603, 12.5637}}) {
+       {Baseline{"h46", 11.6559, 12.5619}, Baseline{"baseline", 13.5474, 12.5458},
+        Baseline{"h46_flap_damper", 8.4942, 12.2546}, Baseline{"h46_spoiler", 11.6561, 12.5621}}) {
     analysis::LoadedCase lc = h46_example(8.0);
     lc.rotor = rotor::load_rotor(testing::kRoot / "data/rotors" / (std::string(b.rotor) + ".json"));
     lc.c.airfoil =
