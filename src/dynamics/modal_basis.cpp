@@ -169,6 +169,13 @@ ModalSpace project(const structure::BladeModel& model, structure::ModeSet set,
   const structure::RootDofs& root = model.root_dofs();
   if (root.flap_hinge) s.flap_hinge_row = phi.row(*root.flap_hinge).transpose();
   if (root.lag_hinge) s.lag_hinge_row = phi.row(*root.lag_hinge).transpose();
+  s.tip_flap_row.resize(m);
+  s.tip_lag_row.resize(m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const structure::SectionDisplacement tip = model.displacement_at(phi.col(k), model.radius_m());
+    s.tip_flap_row[k] = tip.w_m;
+    s.tip_lag_row[k] = tip.v_m;
+  }
   s.modes = std::move(set);
   return s;
 }

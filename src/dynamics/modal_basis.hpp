@@ -50,6 +50,8 @@ struct ModalSpace {
   /// The rows of the mode shapes at the flap and lag hinge dofs, contiguous
   /// (hinge angle = row · p); empty without that hinge.
   Eigen::VectorXd flap_hinge_row, lag_hinge_row;
+  /// Tip flap and lag displacement per unit p (the accuracy measure's rows).
+  Eigen::VectorXd tip_flap_row, tip_lag_row;
 
   /// The same projections on the rigid flap rotation u instead of Φ (the
   /// cantilevered set): the moment the clamp exerts on the blade is the

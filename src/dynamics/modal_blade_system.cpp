@@ -312,8 +312,13 @@ double ModalBladeSystem::max_frequency(const MotionState& s) const {
 }
 
 double ModalBladeSystem::displacement_error(const Eigen::VectorXd& dp) const {
-  error_physical_.noalias() = space().modes.shapes * dp;
-  return case_.model.deflection_measure(error_physical_);
+  // BladeModel::deflection_measure of Φ dp, from the projected rows.
+  const ModalSpace& sp = space();
+  double m = std::max(std::abs(sp.tip_flap_row.dot(dp)), std::abs(sp.tip_lag_row.dot(dp))) /
+             case_.model.radius_m();
+  if (sp.flap_hinge_row.size() > 0) m = std::max(m, std::abs(sp.flap_hinge_row.dot(dp)));
+  if (sp.lag_hinge_row.size() > 0) m = std::max(m, std::abs(sp.lag_hinge_row.dot(dp)));
+  return m;
 }
 
 BladeSample ModalBladeSystem::sample(const MotionState& s) const {

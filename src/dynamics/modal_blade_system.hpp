@@ -114,9 +114,8 @@ class ModalBladeSystem : public BladeSystem {
   mutable std::vector<StationMotion> motion_;  // Per aerodynamic station.
   mutable std::vector<structure::SectionLoad> station_loads_;
   mutable Eigen::VectorXd station_values_, station_rates_, load_values_, coriolis_;
-  mutable Eigen::VectorXd error_physical_;  // displacement_error's Φ dp.
-  mutable Eigen::VectorXd kron_;            // ṗ ⊗ p of the Coriolis product.
-  Eigen::MatrixXd tangent_;                 // factor_tangent's workspace.
+  mutable Eigen::VectorXd kron_;  // ṗ ⊗ p of the Coriolis product.
+  Eigen::MatrixXd tangent_;       // factor_tangent's workspace.
 };
 
 }  // namespace bladesail::dynamics
