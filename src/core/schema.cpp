@@ -11,6 +11,8 @@ using nlohmann::json;
 
 // ---------------------------------------------------------------- builders
 
+Node::Node() = default;
+
 Node& Node::positive() { return above(0.0); }
 Node& Node::nonnegative() { return at_least(0.0); }
 Node& Node::at_least(double lo) {

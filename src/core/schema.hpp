@@ -82,6 +82,11 @@ struct Field;
 /// A schema node. Build with the free functions below and refine with the
 /// chainable setters; nodes are plain values and may be reused.
 struct Node {
+  // Defined in schema.cpp, where Node is complete: clang otherwise evaluates the
+  // implicit constructor's noexcept inside this class, on the incomplete
+  // std::pair<std::string, Node> of `alternatives`, and rejects the header.
+  Node();
+
   Type type = Type::kObject;
   std::string doc;
 
