@@ -105,10 +105,19 @@ Coefficients AirfoilTable::at(const Bracket& b) const {
   return {s.cl + b.t * s.dcl, s.cd + b.t * s.dcd, s.cm + b.t * s.dcm};
 }
 
-AirfoilTable AirfoilTable::read_csv(const std::filesystem::path& file) {
-  const CsvTable t = CsvTable::read(file);
+namespace {
+AirfoilTable from_table(const CsvTable& t) {
   return AirfoilTable(t.column("alpha_deg"), t.column("cl"), t.column("cd"), t.column("cm"),
-                      file.string());
+                      t.label());
+}
+}  // namespace
+
+AirfoilTable AirfoilTable::read_csv(const std::filesystem::path& file) {
+  return from_table(CsvTable::read(file));
+}
+
+AirfoilTable AirfoilTable::parse_csv(const std::string& text, const std::string& label) {
+  return from_table(CsvTable::parse(text, label));
 }
 
 Coefficients AirfoilTable::at(double alpha_rad) const {

@@ -43,8 +43,11 @@ class AirfoilTable {
   /// at both ends. Throws InputError naming `label` otherwise.
   AirfoilTable(std::vector<double> alpha_deg, std::vector<double> cl, std::vector<double> cd,
                std::vector<double> cm, const std::string& label);
-  /// Reads a CSV with columns alpha_deg, cl, cd, cm (see core/csv_table.hpp).
+  /// Reads a CSV with columns alpha_deg, cl, cd, cm (see core/csv_table.hpp):
+  /// the file read, then parse_csv().
   static AirfoilTable read_csv(const std::filesystem::path& file);
+  /// Parses CSV text; `label` names the source in messages.
+  static AirfoilTable parse_csv(const std::string& text, const std::string& label);
 
   Coefficients at(double alpha_rad) const;  ///< Any α (wrapped).
   const std::vector<double>& alpha_deg() const { return alpha_deg_; }

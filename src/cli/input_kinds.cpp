@@ -57,6 +57,9 @@ void check_data_file(const std::filesystem::path& file, const DataKind& kind,
 
 void check_file(const std::filesystem::path& file, const std::string& expected_kind, int depth,
                 std::vector<InputIssue>& issues);
+/// check_file() after the file has been read and parsed.
+void check_document(const json& doc, const std::filesystem::path& file,
+                    const std::string& expected_kind, int depth, std::vector<InputIssue>& issues);
 
 /// "a rotor", "an airfoil".
 std::string with_article(const std::string& kind) {
@@ -95,6 +98,11 @@ void check_file(const std::filesystem::path& file, const std::string& expected_k
     issues.insert(issues.end(), e.issues().begin(), e.issues().end());
     return;
   }
+  check_document(doc, file, expected_kind, depth, issues);
+}
+
+void check_document(const json& doc, const std::filesystem::path& file,
+                    const std::string& expected_kind, int depth, std::vector<InputIssue>& issues) {
   std::vector<std::string> names;
   for (const auto& k : input_kinds()) names.push_back(k.name);
   std::string list;
@@ -143,6 +151,17 @@ const InputKind* find_kind(std::string_view name) {
 std::vector<InputIssue> validate_file(const std::filesystem::path& file) {
   std::vector<InputIssue> issues;
   check_file(file, "", 0, issues);
+  return issues;
+}
+
+std::vector<InputIssue> validate_text(const std::string& text, const std::filesystem::path& file,
+                                      const std::string& expected_kind) {
+  std::vector<InputIssue> issues;
+  try {
+    check_document(parse_json_text(text, file.string()), file, expected_kind, 0, issues);
+  } catch (const InputError& e) {
+    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+  }
   return issues;
 }
 

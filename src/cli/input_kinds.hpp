@@ -29,6 +29,12 @@ const InputKind* find_kind(std::string_view name);
 /// including the files it refers to. Returns every issue; empty means valid.
 std::vector<InputIssue> validate_file(const std::filesystem::path& file);
 
+/// validate_file() on `text` as if it were the content of `file` (which names
+/// it in messages and whose folder resolves relative paths; it need not
+/// exist). `expected_kind` empty: any kind.
+std::vector<InputIssue> validate_text(const std::string& text, const std::filesystem::path& file,
+                                      const std::string& expected_kind = "");
+
 /// The generated key tables of docs/file-formats.md.
 std::string file_formats_markdown();
 

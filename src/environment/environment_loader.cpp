@@ -19,22 +19,19 @@ std::filesystem::path resolve(const std::filesystem::path& base, const std::stri
 
 }  // namespace
 
-void check_spectrum_file(const std::filesystem::path& file, std::vector<InputIssue>& issues) {
-  const std::string label = file.string();
-  CsvTable t;
-  try {
-    t = CsvTable::read(file);
-  } catch (const InputError& e) {
-    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
-    return;
-  }
+namespace {
+
+/// The spectrum checks on a parsed table; false (with issues) if it is unusable.
+bool check_spectrum_table(const CsvTable& t, std::vector<InputIssue>& issues) {
+  const std::string& label = t.label();
+  const std::size_t issues_before = issues.size();
   for (const char* c : {"frequency_hz", "psd"}) {
     if (!t.has_column(c)) {
       issues.push_back(
           {label, "", std::string("missing column \"") + c + "\" of a spectrum table"});
     }
   }
-  if (!issues.empty()) return;
+  if (issues.size() != issues_before) return false;
   const auto& lines = t.row_lines();
   const auto& f = t.column("frequency_hz");
   const auto& s = t.column("psd");
@@ -54,16 +51,34 @@ void check_spectrum_file(const std::filesystem::path& file, std::vector<InputIss
     any_positive = any_positive || s[i] > 0.0;
   }
   if (!any_positive) issues.push_back({label, "", "psd is zero everywhere"});
+  return issues.size() == issues_before;
+}
+
+void spectrum_from_table(const CsvTable& t, std::vector<double>& f, std::vector<double>& psd) {
+  std::vector<InputIssue> issues;
+  if (!check_spectrum_table(t, issues)) throw InputError(std::move(issues));
+  f = t.column("frequency_hz");
+  psd = t.column("psd");
+}
+
+}  // namespace
+
+void check_spectrum_file(const std::filesystem::path& file, std::vector<InputIssue>& issues) {
+  try {
+    check_spectrum_table(CsvTable::read(file), issues);
+  } catch (const InputError& e) {
+    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+  }
 }
 
 void read_spectrum_csv(const std::filesystem::path& file, std::vector<double>& f,
                        std::vector<double>& psd) {
-  std::vector<InputIssue> issues;
-  check_spectrum_file(file, issues);
-  if (!issues.empty()) throw InputError(std::move(issues));
-  const CsvTable t = CsvTable::read(file);
-  f = t.column("frequency_hz");
-  psd = t.column("psd");
+  spectrum_from_table(CsvTable::read(file), f, psd);
+}
+
+void parse_spectrum_csv(const std::string& text, const std::string& label, std::vector<double>& f,
+                        std::vector<double>& psd) {
+  spectrum_from_table(CsvTable::parse(text, label), f, psd);
 }
 
 Wind wind_from_json(const json& w) {

@@ -59,8 +59,12 @@ ShipEnvironment environment_from_case(const nlohmann::json& completed_case,
                                       double rotor_radius_m, const std::string& file = "");
 
 /// Reads a (frequency_hz, psd) spectrum table; InputError with file and line.
+/// The file read, then parse_spectrum_csv().
 void read_spectrum_csv(const std::filesystem::path& file, std::vector<double>& frequency_hz,
                        std::vector<double>& psd);
+/// The same from CSV text; `label` names the source in messages.
+void parse_spectrum_csv(const std::string& text, const std::string& label,
+                        std::vector<double>& frequency_hz, std::vector<double>& psd);
 /// The same checks, appending issues (for `bladesail validate`).
 void check_spectrum_file(const std::filesystem::path& file, std::vector<InputIssue>& issues);
 

@@ -45,21 +45,18 @@ ControlSettings Operation::controls_at(double t) const {
   return controls.at(t, 100.0 * profile.fraction(t));
 }
 
-void check_profile_file(const std::filesystem::path& file, std::vector<InputIssue>& issues) {
-  const std::string label = file.string();
-  CsvTable table;
-  try {
-    table = CsvTable::read(file);
-  } catch (const InputError& e) {
-    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
-    return;
-  }
+namespace {
+
+/// The profile checks on a parsed table; false (with issues) if it is unusable.
+bool check_profile_table(const CsvTable& table, std::vector<InputIssue>& issues) {
+  const std::string& label = table.label();
+  const std::size_t issues_before = issues.size();
   for (const char* c : {"time_s", "rotor_speed_pct"}) {
     if (!table.has_column(c)) {
       issues.push_back({label, "", std::string("missing column \"") + c + "\" of a profile table"});
     }
   }
-  if (!issues.empty()) return;
+  if (issues.size() != issues_before) return false;
   const auto& lines = table.row_lines();
   auto at = [&](std::size_t row) {
     return "line " + std::to_string(row < lines.size() ? lines[row] : 0);
@@ -80,14 +77,41 @@ void check_profile_file(const std::filesystem::path& file, std::vector<InputIssu
           {label, at(i), "rotor_speed_pct must lie in [0, 200], got " + std::to_string(p[i])});
     }
   }
+  return issues.size() == issues_before;
+}
+
+template <class ReadTable>
+void check_profile(ReadTable read, std::vector<InputIssue>& issues) {
+  try {
+    check_profile_table(read(), issues);
+  } catch (const InputError& e) {
+    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+  }
+}
+
+RotorSpeedProfile profile_from_table(const CsvTable& table) {
+  std::vector<InputIssue> issues;
+  if (!check_profile_table(table, issues)) throw InputError(std::move(issues));
+  return RotorSpeedProfile::tabulated(table.column("time_s"), table.column("rotor_speed_pct"));
+}
+
+}  // namespace
+
+void check_profile_file(const std::filesystem::path& file, std::vector<InputIssue>& issues) {
+  check_profile([&] { return CsvTable::read(file); }, issues);
+}
+
+void check_profile_text(const std::string& text, const std::string& label,
+                        std::vector<InputIssue>& issues) {
+  check_profile([&] { return CsvTable::parse(text, label); }, issues);
 }
 
 RotorSpeedProfile read_profile_csv(const std::filesystem::path& file) {
-  std::vector<InputIssue> issues;
-  check_profile_file(file, issues);
-  if (!issues.empty()) throw InputError(std::move(issues));
-  const CsvTable table = CsvTable::read(file);
-  return RotorSpeedProfile::tabulated(table.column("time_s"), table.column("rotor_speed_pct"));
+  return profile_from_table(CsvTable::read(file));
+}
+
+RotorSpeedProfile parse_profile_csv(const std::string& text, const std::string& label) {
+  return profile_from_table(CsvTable::parse(text, label));
 }
 
 Controls controls_from_json(const json& c) {

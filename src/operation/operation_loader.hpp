@@ -68,10 +68,15 @@ struct Operation {
 
 /// Reads a (time_s, rotor_speed_pct) CSV table and checks it (at least 2
 /// rows, time from 0 strictly increasing, speeds in [0, 200] %NR). Throws
-/// InputError naming the file and line.
+/// InputError naming the file and line. The file read, then parse_profile_csv().
 RotorSpeedProfile read_profile_csv(const std::filesystem::path& file);
+/// The same from CSV text; `label` names the source in messages.
+RotorSpeedProfile parse_profile_csv(const std::string& text, const std::string& label);
 /// The same checks, appending issues instead of throwing (for `bladesail validate`).
 void check_profile_file(const std::filesystem::path& file, std::vector<InputIssue>& issues);
+/// The checks on CSV text (check_profile_file after reading the file).
+void check_profile_text(const std::string& text, const std::string& label,
+                        std::vector<InputIssue>& issues);
 
 /// Builds the controls from a completed "controls" block.
 Controls controls_from_json(const nlohmann::json& controls);

@@ -3,6 +3,7 @@
 // with file and pointer.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -146,6 +147,23 @@ TEST(EnvironmentSchema, DefaultsAndRanges) {
   const json filled = schema::with_defaults(json::object(), ship_schema());
   EXPECT_EQ(filled["hub_height_m"], 5.0);
   EXPECT_EQ(filled["shaft_tilt_deg"], 0.0);
+}
+
+// `bladesail validate` shares one issue list across every file it checks; the
+// spectrum's row checks used to be skipped whenever an earlier file had an issue.
+TEST(SpectrumFile, RowChecksRunWhateverEarlierFilesReported) {
+  const std::filesystem::path p =
+      std::filesystem::temp_directory_path() / "bladesail_env_spectrum_rows.csv";
+  std::ofstream(p) << "frequency_hz,psd\n1,1\n0.5,-2\n";
+  std::vector<InputIssue> issues{{"case.json", "/wind", "an earlier file's issue"}};
+  check_spectrum_file(p, issues);
+  ASSERT_EQ(issues.size(), 3u);
+  EXPECT_EQ(issues[1].message, "frequency_hz must increase strictly");
+  EXPECT_EQ(issues[2].message, "psd must be non-negative");
+  std::vector<double> f, psd;
+  parse_spectrum_csv("frequency_hz,psd\n0.1,2\n1,0.5\n", "s.csv", f, psd);
+  EXPECT_EQ(f, (std::vector<double>{0.1, 1.0}));
+  EXPECT_EQ(psd, (std::vector<double>{2.0, 0.5}));
 }
 
 }  // namespace
