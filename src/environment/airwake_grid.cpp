@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -66,6 +67,11 @@ double wrap_deg(double d) {
   if (w < 0.0) w += 360.0;
   if (w >= 360.0) w -= 360.0;
   return w;
+}
+
+/// An integer >= 1 that an int holds (so the conversion to int is defined).
+bool is_spot_number(double v) {
+  return v >= 1.0 && v <= std::numeric_limits<int>::max() && v == std::floor(v);
 }
 
 std::string fmt(double v) {
@@ -289,9 +295,10 @@ const char* const kValueColumns[6] = {"u_over_V",       "v_over_V",      "w_over
 
 }  // namespace
 
-AirwakeDataSet read_airwake_csv(const std::filesystem::path& file) {
-  const std::string label = file.string();
-  const CsvTable t = CsvTable::read(file);
+namespace {
+
+AirwakeDataSet airwake_from_table(const CsvTable& t) {
+  const std::string& label = t.label();
   for (const char* c :
        {"spot", "direction_deg", "x_m", "y_m", "u_over_V", "v_over_V", "w_over_V"}) {
     if (!t.has_column(c)) {
@@ -320,8 +327,8 @@ AirwakeDataSet read_airwake_csv(const std::filesystem::path& file) {
       return v;
     };
     const double spot = get("spot");
-    if (spot != std::floor(spot)) {
-      throw InputError(label, "line " + std::to_string(r.line), "spot must be an integer");
+    if (!is_spot_number(spot)) {
+      throw InputError(label, "line " + std::to_string(r.line), "spot must be an integer >= 1");
     }
     r.spot = static_cast<int>(spot);
     r.direction_deg = get("direction_deg");
@@ -331,6 +338,16 @@ AirwakeDataSet read_airwake_csv(const std::filesystem::path& file) {
     for (int c = 0; c < (n_int ? 6 : 3); ++c) r.values[c] = get(kValueColumns[c]);
   }
   return build_data_set(records, label, three_d, n_int == 3, t.comments());
+}
+
+}  // namespace
+
+AirwakeDataSet read_airwake_csv(const std::filesystem::path& file) {
+  return airwake_from_table(CsvTable::read(file));
+}
+
+AirwakeDataSet parse_airwake_csv(const std::string& text, const std::string& label) {
+  return airwake_from_table(CsvTable::parse(text, label));
 }
 
 void write_airwake_csv(const AirwakeDataSet& data, std::ostream& out) {
@@ -462,6 +479,10 @@ std::vector<Token> tokenize(const std::string& text, const std::string& label,
       tokens.push_back({Token::kGroup, text.substr(i + 1, e - i - 1), line});
       line += static_cast<std::size_t>(std::count(text.begin() + i, text.begin() + e, '\n'));
       i = e + 1;
+    } else if (c == ')') {
+      // Not a word character either: without this the word below would be
+      // empty and the scan would never advance.
+      throw InputError(label, "line " + std::to_string(line), "unbalanced \")\"");
     } else {
       std::size_t e = i;
       while (e < text.size() && std::string(" \t\r\n,=\"()").find(text[e]) == std::string::npos)
@@ -551,6 +572,7 @@ AirwakeDataSet parse_airwake_tecplot(const std::string& text, const std::string&
           if (p >= tok.size() || tok[p].kind != Token::kWord) fail(kline, "expected AUXDATA name");
           const std::string name = tok[p++].text;
           skip_equals("AUXDATA " + name);
+          if (p >= tok.size()) fail(kline, "missing value of AUXDATA " + name);
           aux[name] = tok[p++].text;
           continue;
         }
@@ -561,6 +583,11 @@ AirwakeDataSet parse_airwake_tecplot(const std::string& text, const std::string&
           double d;
           if (!parse_number(v, d) || d < 1 || d != std::floor(d)) {
             fail(kline, k + " must be a positive integer, got \"" + v + "\"");
+          }
+          // A zone cannot have more nodes along an axis than the file has values
+          // left; the bound also keeps the conversion below defined.
+          if (d > static_cast<double>(tok.size() - p)) {
+            fail(kline, k + " = " + v + " is more than the values in the rest of the file");
           }
           return static_cast<std::size_t>(d);
         };
@@ -589,8 +616,8 @@ AirwakeDataSet parse_airwake_tecplot(const std::string& text, const std::string&
         fail(zone_line, "zone needs AUXDATA spot=\"…\" and AUXDATA direction_deg=\"…\"");
       }
       double spot = 0.0, dir = 0.0;
-      if (!parse_number(aux["spot"], spot) || spot != std::floor(spot)) {
-        fail(zone_line, "AUXDATA spot must be an integer, got \"" + aux["spot"] + "\"");
+      if (!parse_number(aux["spot"], spot) || !is_spot_number(spot)) {
+        fail(zone_line, "AUXDATA spot must be an integer >= 1, got \"" + aux["spot"] + "\"");
       }
       if (!parse_number(aux["direction_deg"], dir)) {
         fail(zone_line,
@@ -613,7 +640,16 @@ AirwakeDataSet parse_airwake_tecplot(const std::string& text, const std::string&
       if (n_int != 0 && n_int != 3) fail(zone_line, "give all three intensity variables or none");
       three_d = cz >= 0;
       intensities = n_int == 3;
-      const std::size_t nodes = ni * nj * nk, nv = vars.size();
+      const std::size_t nv = vars.size(), left = tok.size() - p;
+      // Each count is at most `left`, so no product below overflows before it is
+      // compared; the values are checked to be there before memory is reserved.
+      if (ni * nj > left || ni * nj * nk > left / nv) {
+        fail(zone_line, "zone needs " + std::to_string(ni) + " x " + std::to_string(nj) + " x " +
+                            std::to_string(nk) + " nodes x " + std::to_string(nv) +
+                            " variables, more than the " + std::to_string(left) +
+                            " values left in the file");
+      }
+      const std::size_t nodes = ni * nj * nk;
       std::vector<double> values(nodes * nv);
       std::vector<std::size_t> lines(nodes * nv);
       for (std::size_t n = 0; n < nodes * nv; ++n) {

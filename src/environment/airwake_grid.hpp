@@ -128,7 +128,11 @@ AirwakeDataSet build_data_set(const std::vector<AirwakeRecord>& records, const s
                               bool three_dimensional, bool has_intensities,
                               std::vector<std::string> comments = {});
 
+/// The file read, then parse_airwake_csv().
 AirwakeDataSet read_airwake_csv(const std::filesystem::path& file);
+/// Parses CSV text; `label` names the source in messages.
+AirwakeDataSet parse_airwake_csv(const std::string& text, const std::string& label);
+/// The file read, then parse_airwake_tecplot().
 AirwakeDataSet read_airwake_tecplot(const std::filesystem::path& file);
 /// Parses Tecplot text; `label` names the source in messages.
 AirwakeDataSet parse_airwake_tecplot(const std::string& text, const std::string& label);

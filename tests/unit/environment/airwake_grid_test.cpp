@@ -222,5 +222,51 @@ TEST(AirwakeFiles, BadFilesNameFileAndLine) {
   EXPECT_NE(error_of("ext.xyz", "whatever").find("unknown airwake file type"), std::string::npos);
 }
 
+/// The message of the InputError that parsing `text` must raise ("" and a failure if none).
+template <class Parse>
+std::string parse_error(Parse parse, const std::string& text) {
+  try {
+    (void)parse(text, "fuzz");
+  } catch (const InputError& e) {
+    return e.issues().at(0).pointer + ": " + e.issues().at(0).message;
+  }
+  ADD_FAILURE() << "no InputError for:\n" << text;
+  return "";
+}
+
+// Inputs found by the fuzz harnesses (docs/validation/fuzzing.md): each hung,
+// read past the end, allocated without bound or converted an out-of-range
+// double to an integer (undefined) before the fix.
+TEST(AirwakeFiles, FuzzFindingsAreClearErrors) {
+  const std::string vars = "VARIABLES = \"x_m\" \"y_m\" \"u_over_V\" \"v_over_V\" \"w_over_V\"\n";
+  const std::string aux = "AUXDATA spot=\"1\"\nAUXDATA direction_deg=\"0\"\n";
+  // A stray ")": the tokenizer made empty words forever (hang, then out of memory).
+  EXPECT_EQ(parse_error(parse_airwake_tecplot, vars + "ZONE I=1 )\n"), "line 2: unbalanced \")\"");
+  // AUXDATA name = at the end of the file: read one token past the end.
+  EXPECT_EQ(parse_error(parse_airwake_tecplot, vars + "ZONE I=2 AUXDATA spot ="),
+            "line 2: missing value of AUXDATA spot");
+  // 4e9 x 4e9 nodes: the size overflowed and the reader tried to allocate it.
+  EXPECT_NE(parse_error(parse_airwake_tecplot,
+                        vars + "ZONE I=4000000000, J=4000000000\n" + aux + "1 2 3 4 5\n")
+                .find("is more than the values in the rest of the file"),
+            std::string::npos);
+  EXPECT_NE(parse_error(parse_airwake_tecplot, vars + "ZONE I=3, J=3\n" + aux + "1 2 3 4 5\n")
+                .find("zone needs 3 x 3 x 1 nodes x 5 variables, more than the 5 values left"),
+            std::string::npos);
+  // I = 1e300: converted to size_t (undefined behaviour).
+  EXPECT_NE(parse_error(parse_airwake_tecplot, vars + "ZONE I=1e300\n" + aux + "1 2 3 4 5\n")
+                .find("I = 1e300 is more than the values"),
+            std::string::npos);
+  // spot = 1e12: converted to int (undefined behaviour), in both readers.
+  EXPECT_EQ(parse_error(parse_airwake_tecplot,
+                        vars + "ZONE I=1\nAUXDATA spot=\"1e12\"\nAUXDATA direction_deg=\"0\"\n"
+                               "1 2 3 4 5\n"),
+            "line 2: AUXDATA spot must be an integer >= 1, got \"1e12\"");
+  EXPECT_EQ(
+      parse_error(parse_airwake_csv,
+                  "spot,direction_deg,x_m,y_m,u_over_V,v_over_V,w_over_V\n1e12,0,0,0,1,1,1\n"),
+      "line 2: spot must be an integer >= 1");
+}
+
 }  // namespace
 }  // namespace bladesail::environment
