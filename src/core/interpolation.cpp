@@ -22,7 +22,11 @@ double LinearTable::operator()(double x) const {
   if (x >= x_.back()) return y_.back();
   const std::size_t i = segment(x);
   const double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
-  return y_[i] + t * (y_[i + 1] - y_[i]);
+  const double v = y_[i] + t * (y_[i + 1] - y_[i]);
+  // The rounded difference can carry v one ulp past y[i+1] just below the
+  // knot; clamping keeps the value within its segment (hence monotone for
+  // monotone data) and changes nothing else.
+  return std::clamp(v, std::min(y_[i], y_[i + 1]), std::max(y_[i], y_[i + 1]));
 }
 
 double LinearTable::slope(double x) const {

@@ -1,6 +1,8 @@
 // Piecewise-linear interpolation on a strictly increasing grid.
 // Outside the grid the end values are held (clamped); callers that must not
-// extrapolate check the range themselves.
+// extrapolate check the range themselves. Exact at the knots; a value never
+// leaves the range of its segment's two knot values (so monotone data give a
+// monotone function), also under rounding.
 #pragma once
 
 #include <cstddef>
