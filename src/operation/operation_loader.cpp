@@ -117,9 +117,10 @@ RotorSpeedProfile parse_profile_csv(const std::string& text, const std::string& 
 Controls controls_from_json(const json& c) {
   Controls out;
   const double d2r = units::kDegToRad;
-  out.collective_rad = Schedule(c["collective_deg"].get<double>() * d2r);
-  out.cyclic_cos_rad = Schedule(c["cyclic_cos_deg"].get<double>() * d2r);
-  out.cyclic_sin_rad = Schedule(c["cyclic_sin_deg"].get<double>() * d2r);
+  // Absent means 0 (the schema fills no default: see controls_schema()).
+  out.collective_rad = Schedule(c.value("collective_deg", 0.0) * d2r);
+  out.cyclic_cos_rad = Schedule(c.value("cyclic_cos_deg", 0.0) * d2r);
+  out.cyclic_sin_rad = Schedule(c.value("cyclic_sin_deg", 0.0) * d2r);
   if (!c.contains("schedules")) return out;
   const json& s = c["schedules"];
   if (s.contains("collective_deg")) {

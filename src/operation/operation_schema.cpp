@@ -269,12 +269,17 @@ Node controls_schema() {
   Node n = object(
       "Blade pitch controls (at the pitch bearing; twist adds on top) and schedules.",
       {
-          optional("collective_deg", number("Collective pitch.").in_range(-30, 30), 0.0),
-          optional(
+          // No default filled in: a filled-in 0 would then conflict with a
+          // schedule of the same quantity (the check below), so a completed
+          // document would no longer complete again.
+          optional_absent("collective_deg", number("Collective pitch.").in_range(-30, 30),
+                          "0, or schedules/collective_deg when scheduled"),
+          optional_absent(
               "cyclic_cos_deg",
               number("Lateral cyclic θ1c (pitch = θ0 + θ1c cos ψ + θ1s sin ψ).").in_range(-30, 30),
-              0.0),
-          optional("cyclic_sin_deg", number("Longitudinal cyclic θ1s.").in_range(-30, 30), 0.0),
+              "0, or schedules/cyclic_cos_deg when scheduled"),
+          optional_absent("cyclic_sin_deg", number("Longitudinal cyclic θ1s.").in_range(-30, 30),
+                          "0, or schedules/cyclic_sin_deg when scheduled"),
           optional_absent(
               "schedules",
               object("Control quantities varying with rotor speed or time.", std::move(schedules)),

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/schema.hpp"
 #include "operation/drivetrain.hpp"
 #include "operation/operation_loader.hpp"
 #include "operation/operation_schema.hpp"
@@ -285,6 +286,26 @@ TEST(OperationLoader, TorqueDrivenExampleIsWhatItsDescriptionSays) {
       *op.drivetrain, 27.65, 4473.0, [](double, double w) { return 7.7 * w * w; }, op.duration_s);
   EXPECT_GT(reaches_full_speed(loaded), 20.0);
   EXPECT_LT(reaches_full_speed(loaded), 30.0);
+}
+
+// Found by fuzz_json_case (docs/validation/fuzzing.md): completion filled in
+// collective_deg = 0 beside its schedule, so the completed controls no longer
+// passed their own "constant or scheduled, not both" check and
+// complete(complete(x)) threw. A scheduled quantity gets no default now.
+TEST(ControlsSchema, CompletedScheduledControlsCompleteAgain) {
+  const schema::Node& controls = controls_schema();
+  const schema::Context ctx;
+  const json x = {
+      {"schedules",
+       {{"collective_deg", {{"rotor_speed_pct", {0, 30, 60}}, {"collective_deg", {0, 0, 2}}}}}}};
+  const json once = schema::complete(x, controls, ctx);
+  EXPECT_EQ(schema::complete(once, controls, ctx), once);
+  EXPECT_FALSE(once.contains("collective_deg"));
+  // Absent constants are 0 for the loader.
+  const Controls c = controls_from_json(schema::complete(json::object(), controls, ctx));
+  EXPECT_EQ(c.at(0.0, 100.0).collective_rad, 0.0);
+  EXPECT_EQ(c.at(0.0, 100.0).cyclic_cos_rad, 0.0);
+  EXPECT_EQ(c.at(0.0, 100.0).cyclic_sin_rad, 0.0);
 }
 
 }  // namespace
