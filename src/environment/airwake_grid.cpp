@@ -641,17 +641,18 @@ AirwakeDataSet parse_airwake_tecplot(const std::string& text, const std::string&
       three_d = cz >= 0;
       intensities = n_int == 3;
       const std::size_t nv = vars.size(), left = tok.size() - p;
-      // Each count is at most `left`, so no product below overflows before it is
-      // compared; the values are checked to be there before memory is reserved.
-      if (ni * nj > left || ni * nj * nk > left / nv) {
+      // Each count is at most `left`, so neither product overflows before it is
+      // compared; memory grows with the values actually read, never with the
+      // counts alone.
+      if (ni * nj > left || ni * nj * nk > left) {
         fail(zone_line, "zone needs " + std::to_string(ni) + " x " + std::to_string(nj) + " x " +
-                            std::to_string(nk) + " nodes x " + std::to_string(nv) +
-                            " variables, more than the " + std::to_string(left) +
+                            std::to_string(nk) + " nodes, more than the " + std::to_string(left) +
                             " values left in the file");
       }
       const std::size_t nodes = ni * nj * nk;
-      std::vector<double> values(nodes * nv);
-      std::vector<std::size_t> lines(nodes * nv);
+      std::vector<double> values(std::min(nodes * nv, left));
+      std::vector<std::size_t> lines(values.size());
+      // values[n] is reached only while a token is left, so n < left.
       for (std::size_t n = 0; n < nodes * nv; ++n) {
         if (p >= tok.size() || tok[p].kind != Token::kWord ||
             !parse_number(tok[p].text, values[n])) {

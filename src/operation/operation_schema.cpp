@@ -85,9 +85,12 @@ Field profile_field() {
 }
 
 Field extra_time_field() {
-  return optional(
+  // No filled-in default: a filled-in 0 would conflict with torque_driven (the
+  // check above), so a completed torque-driven case would not complete again.
+  return optional_absent(
       "extra_time_s",
-      number("Time simulated after the profile has reached its final speed.").nonnegative(), 0.0);
+      number("Time simulated after the profile has reached its final speed.").nonnegative(),
+      "0 (the case ends when the profile does)");
 }
 
 Node linear_form() {

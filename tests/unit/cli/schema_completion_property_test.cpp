@@ -36,14 +36,22 @@ const std::vector<Bundled>& bundled_documents() {
   static const std::vector<Bundled> kDocs = [] {
     std::vector<Bundled> docs;
     const fs::path root = BLADESAIL_SOURCE_DIR;
-    for (const char* dir : {"data/rotors", "data/airfoils", "data/verification", "studies/examples",
-                            "tests/fuzz/seeds"}) {
+    // The fuzz seeds are written for the folder the JSON harnesses read them in.
+    const std::vector<std::pair<const char*, const char*>> dirs{
+        {"data/rotors", "data/rotors"},
+        {"data/airfoils", "data/airfoils"},
+        {"data/verification", "data/verification"},
+        {"studies/examples", "studies/examples"},
+        {"tests/fuzz/seeds", "studies/examples"}};
+    for (const auto& [dir, as_if_in] : dirs) {
       for (const auto& entry : fs::directory_iterator(root / dir)) {
         if (entry.path().extension() != ".json") continue;
         json doc = read_json_file(entry.path());
-        const InputKind* kind =
-            doc.contains("kind") && doc["kind"].is_string() ? find_kind(doc["kind"]) : nullptr;
-        if (kind != nullptr) docs.push_back({entry.path(), std::move(doc), kind});
+        const InputKind* kind = doc.contains("kind") && doc["kind"].is_string()
+                                    ? find_kind(doc["kind"].get<std::string>())
+                                    : nullptr;
+        const fs::path file = root / as_if_in / entry.path().filename();
+        if (kind != nullptr) docs.push_back({file, std::move(doc), kind});
       }
     }
     return docs;

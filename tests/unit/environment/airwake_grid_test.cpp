@@ -251,7 +251,7 @@ TEST(AirwakeFiles, FuzzFindingsAreClearErrors) {
                 .find("is more than the values in the rest of the file"),
             std::string::npos);
   EXPECT_NE(parse_error(parse_airwake_tecplot, vars + "ZONE I=3, J=3\n" + aux + "1 2 3 4 5\n")
-                .find("zone needs 3 x 3 x 1 nodes x 5 variables, more than the 5 values left"),
+                .find("zone needs 3 x 3 x 1 nodes, more than the 5 values left in the file"),
             std::string::npos);
   // I = 1e300: converted to size_t (undefined behaviour).
   EXPECT_NE(parse_error(parse_airwake_tecplot, vars + "ZONE I=1e300\n" + aux + "1 2 3 4 5\n")
