@@ -1,10 +1,15 @@
 # bladesail: the two newcomer commands and the developer chores.
 #   make demo   install what is missing, build, run the main job on the bundled data
 #   make test   install what is missing, build, run the whole test suite
-# Other targets: build, sanitize (ASan+UBSan test run), docs, format, bench, deps, clean.
+# Other targets: build, sanitize (ASan+UBSan test run), fuzz / fuzz-ci (libFuzzer harnesses),
+# docs, format, bench, deps, clean.
 
 BUILD    ?= build/release
 ASAN     ?= build/asan
+FUZZ     ?= build/fuzz
+# Seconds per fuzz harness: `make fuzz` (long) and `make fuzz-ci` (the CI stage).
+FUZZ_SECONDS    ?= 600
+FUZZ_CI_SECONDS ?= 30
 RESULTS  ?= results/demo
 JOBS     ?= $(shell nproc)
 BIN       = $(BUILD)/bin/bladesail
@@ -14,15 +19,27 @@ PACKAGES = cmake make g++ pkg-config libeigen3-dev nlohmann-json3-dev libnlopt-c
            coinor-libipopt-dev libsuitesparse-dev libcli11-dev libsqlite3-dev libgtest-dev \
            libbenchmark-dev gnuplot-nox
 
-.PHONY: demo test build configure deps sanitize docs format bench clean
+# The fuzz build needs clang with its libFuzzer runtime and OpenMP (tests/fuzz).
+FUZZ_PACKAGES = clang libclang-rt-dev libomp-dev
 
-deps:
-	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null \
+.PHONY: demo test build configure deps fuzz-deps sanitize fuzz-build fuzz fuzz-ci docs format \
+        bench clean
+
+# Installs whichever of $(1) is missing (apt-get update first, only when needed).
+define install_missing
+	@missing=$$(for p in $(1); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null \
 	  | grep -q 'install ok installed' || echo $$p; done); \
 	if [ -n "$$missing" ]; then \
 	  echo "Installing missing Debian packages:" $$missing; \
 	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
 	else echo "All Debian packages present."; fi
+endef
+
+deps:
+	$(call install_missing,$(PACKAGES))
+
+fuzz-deps: deps
+	$(call install_missing,$(FUZZ_PACKAGES))
 
 configure: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -54,6 +71,22 @@ sanitize: deps
 	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest -LE 'slow|examples' --output-on-failure -j $(JOBS)
 
+# libFuzzer harnesses (tests/fuzz, docs/validation/fuzzing.md): clang, coverage, ASan + UBSan,
+# assertions on (-O1 -g without NDEBUG); only the libraries the harnesses link are built.
+fuzz-build: fuzz-deps
+	cmake -S . -B $(FUZZ) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" -DBLADESAIL_BUILD_TESTS=OFF \
+	  -DBLADESAIL_BUILD_BENCHMARKS=OFF -DBLADESAIL_FUZZ=ON
+	cmake --build $(FUZZ) -j $(JOBS) --target fuzz_all
+
+# Every harness for FUZZ_SECONDS (default 10 min each), the corpora kept in $(FUZZ)/fuzz-corpus.
+fuzz: fuzz-build
+	FUZZ_JOBS=$(JOBS) tests/fuzz/run_all.sh $(FUZZ) $(FUZZ_SECONDS)
+
+# The bounded CI stage: every harness for FUZZ_CI_SECONDS.
+fuzz-ci: fuzz-build
+	FUZZ_JOBS=$(JOBS) tests/fuzz/run_all.sh $(FUZZ) $(FUZZ_CI_SECONDS)
+
 docs: configure
 	cmake --build $(BUILD) --target bladesail_docs -j $(JOBS)
 	$(BUILD)/bin/bladesail_docs docs/file-formats.md
@@ -65,4 +98,4 @@ bench: build
 	$(BUILD)/tests/bladesail_bench
 
 clean:
-	rm -rf $(BUILD) $(ASAN) results
+	rm -rf $(BUILD) $(ASAN) $(FUZZ) results
