@@ -3,7 +3,8 @@
 # CTest labels: unit, verification, cli, `examples` (every bundled example at
 # its own settings: the Release run only, `make sanitize` leaves it out), and
 # `slow` for long studies that the default test command (`ctest -LE slow`)
-# leaves out.
+# leaves out, and `root` for tests that need root (they skip themselves
+# otherwise, e.g. mounting a small tmpfs to fill a disk).
 include(GoogleTest)
 
 function(bladesail_test_suite suite module)
@@ -24,7 +25,7 @@ function(bladesail_test_suite suite module)
   gtest_discover_tests(${target} PROPERTIES LABELS ${suite} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(suite unit verification slow examples)
+foreach(suite unit verification slow examples root)
   file(GLOB modules RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${suite}
        ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*)
   foreach(module ${modules})

@@ -136,6 +136,13 @@ Node make_shol_schema() {
           optional("speed_step_kt", number("Grid spacing of the first pass.").positive(), 10.0),
           optional("speed_tolerance_kt", number("Bisection tolerance.").positive(), 1.0),
           required("criteria", criteria_schema()),
+          optional("failure_policy",
+                   choice("What failed transients (a diverging run, a wind the airwake data "
+                          "cannot serve) do to the exit status: \"fail\" exits 1 after "
+                          "writing the results, \"report\" exits 0. Either way they count as "
+                          "unsafe, are drawn as failures and listed with their reasons.",
+                          {"fail", "report"}),
+                   "fail"),
           optional_absent("initial_azimuths_deg",
                           array(number("Initial azimuth.").at_least(0.0).below(360.0),
                                 "Initial master-blade azimuths (0 = over the tail); every "

@@ -3,14 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <limits>
+#include <ostream>
 #include <sstream>
 
 #include "analysis/case_schema.hpp"
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
+#include "core/output_file.hpp"
+#include "core/quoting.hpp"
 #include "core/units.hpp"
 
 namespace bladesail::analysis {
@@ -182,6 +185,10 @@ std::vector<SholPoint> run_pass(const std::vector<PlannedPoint>& planned,
       r.measures = CaseMeasures{};
       r.measures.ok = false;
       r.measures.failure = e.what();
+    } catch (...) {
+      r.measures = CaseMeasures{};
+      r.measures.ok = false;
+      r.measures.failure = "an unknown exception";
     }
     r.verdict = judge(criteria, r.measures);
 #pragma omp critical(shol_progress)
@@ -377,6 +384,8 @@ SholProblem load_shol(const std::filesystem::path& file) {
   if (const std::string why = p.criteria.validate(); !why.empty()) {
     throw InputError(file.string(), "/criteria", why);
   }
+  p.failure_policy =
+      doc["failure_policy"] == "report" ? FailurePolicy::kReport : FailurePolicy::kFail;
   p.search = search_from_json(doc, p.rotor.hub.blades);
   if (const std::string why = p.search.validate(); !why.empty()) {
     throw InputError(file.string(), "", why);
@@ -441,6 +450,7 @@ json shol_json(const SholProblem& p, const SholResult& r) {
   j["file"] = p.file.string();
   j["rotor"] = p.rotor.name;
   j["complete"] = r.complete;
+  j["failure_policy"] = p.failure_policy == FailurePolicy::kReport ? "report" : "fail";
   json crit{{"max_down_tip_pct_R", p.criteria.max_down_tip_pct_R}};
   if (p.criteria.max_up_tip_pct_R) crit["max_up_tip_pct_R"] = *p.criteria.max_up_tip_pct_R;
   if (p.criteria.max_droop_stop_impacts) {
@@ -483,6 +493,14 @@ json shol_json(const SholProblem& p, const SholResult& r) {
                            {"utilization", finite_or_null(pt.verdict.utilization)},
                            {"runs", runs}});
   }
+  j["failures"] = json::array();
+  for (const SholFailure& f : failures_of(r)) {
+    j["failures"].push_back({{"direction_deg", f.direction_deg},
+                             {"speed_kt", f.speed_kt},
+                             {"initial_azimuth_deg", f.initial_azimuth_deg},
+                             {"seed", f.seed},
+                             {"reason", f.reason}});
+  }
   j["statistics"] = {{"transients", r.transients},
                      {"failed_transients", r.failed_transients},
                      {"passes", r.passes},
@@ -490,8 +508,22 @@ json shol_json(const SholProblem& p, const SholResult& r) {
   return j;
 }
 
+std::vector<SholFailure> failures_of(const SholResult& r) {
+  std::vector<SholFailure> list;
+  for (const SholPoint& p : r.points) {
+    for (const SholRun& run : p.runs) {
+      if (!run.measures.ok) {
+        list.push_back({run.c.direction_deg, run.c.speed_kt, run.c.initial_azimuth_deg, run.c.seed,
+                        run.measures.failure});
+      }
+    }
+  }
+  return list;
+}
+
 void write_shol_csv(const SholResult& r, const std::filesystem::path& file) {
-  std::ofstream out(file);
+  AtomicFile csv(file);
+  std::ostream& out = csv.stream();
   out << "direction_deg,limit_kt,grid_limit_kt,first_unsafe_grid_kt,unsafe_kt,governing\n";
   out << std::setprecision(10);
   for (const SholDirection& d : r.directions) {
@@ -501,15 +533,17 @@ void write_shol_csv(const SholResult& r, const std::filesystem::path& file) {
     if (d.unsafe_kt) out << *d.unsafe_kt;
     out << "," << d.governing << "\n";
   }
+  csv.commit();
 }
 
 void write_shol_envelope_csv(const SholResult& r, const std::filesystem::path& file) {
-  std::ofstream out(file);
+  AtomicFile csv(file);
+  std::ostream& out = csv.stream();
   out << "direction_deg,limit_kt\n" << std::setprecision(10);
   std::vector<std::pair<double, double>> env;
   for (const SholDirection& d : r.directions) env.emplace_back(d.direction_deg, d.limit_kt);
   std::sort(env.begin(), env.end());
-  if (env.empty()) return;
+  if (env.empty()) return csv.commit();
   // Closed polygon, speed linear in direction between the directions run,
   // sampled every degree or finer (a polar plot joins its points by straight
   // chords, which would cut the corners of a round envelope).
@@ -524,41 +558,71 @@ void write_shol_envelope_csv(const SholResult& r, const std::filesystem::path& f
     }
   }
   out << env.back().first << "," << env.back().second << "\n";
+  csv.commit();
 }
 
 void write_shol_points_csv(const SholResult& r, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  out << "direction_deg,speed_kt,safe,pass,governing,utilization\n" << std::setprecision(10);
+  AtomicFile csv(file);
+  std::ostream& out = csv.stream();
+  out << "direction_deg,speed_kt,safe,pass,governing,utilization,failed\n" << std::setprecision(10);
   for (const SholPoint& p : r.points) {
     out << p.direction_deg << "," << p.speed_kt << "," << (p.verdict.safe ? 1 : 0) << "," << p.pass
         << "," << p.verdict.governing << ",";
     if (std::isfinite(p.verdict.utilization)) out << p.verdict.utilization;
-    out << "\n";
+    const bool failed = std::any_of(p.runs.begin(), p.runs.end(),
+                                    [](const SholRun& run) { return !run.measures.ok; });
+    out << "," << (failed ? 1 : 0) << "\n";
   }
+  csv.commit();
 }
 
-namespace {
-
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') q += '\\';
-    q += ch;
-  }
-  return q + "\"";
+std::string overlay_file_name(std::size_t k) {
+  return "shol_compare_" + std::to_string(k + 1) + ".csv";
 }
 
-}  // namespace
+PlotOverlay read_plot_overlay(const std::filesystem::path& folder) {
+  const std::filesystem::path result = folder / "shol.json";
+  const json doc = read_json_file(result);
+  if (!doc.is_object() || !doc.contains("name") || !doc["name"].is_string()) {
+    throw InputError(result.string(), "/name",
+                     "expected the SHOL's name (a string): is this a `bladesail shol` result "
+                     "folder?");
+  }
+  const CsvTable table = CsvTable::read(folder / "shol_envelope.csv");
+  const std::vector<double>& dir = table.column("direction_deg");
+  const std::vector<double>& speed = table.column("limit_kt");
+  PlotOverlay overlay{doc["name"].get<std::string>(), {}};
+  for (std::size_t i = 0; i < table.rows(); ++i) {
+    if (!std::isfinite(dir[i]) || !std::isfinite(speed[i])) {
+      throw InputError(table.label(), "line " + std::to_string(table.row_lines()[i]),
+                       "expected numbers in direction_deg and limit_kt");
+    }
+    overlay.polygon.emplace_back(dir[i], speed[i]);
+  }
+  return overlay;
+}
+
+void write_overlay_csv(const PlotOverlay& overlay, const std::filesystem::path& file) {
+  AtomicFile csv(file);
+  csv.stream() << "direction_deg,limit_kt\n" << std::setprecision(10);
+  for (const auto& [d, v] : overlay.polygon) csv.stream() << d << "," << v << "\n";
+  csv.commit();
+}
 
 std::string shol_gnuplot_script(const std::string& title, double max_speed_kt,
                                 const std::vector<PlotOverlay>& overlays) {
+  // Every text from an input (the name, the overlay labels) goes through
+  // gnuplot_quote(); the data come from files in the output folder, so no
+  // input path appears in the script.
   std::ostringstream s;
   s << "# SHOL polar plot written by `bladesail shol`; edit and re-run in this folder:\n"
        "#   gnuplot shol.gp\n"
-       "# shol.csv: the envelope (one row per WOD direction); shol_points.csv: every\n"
-       "# (direction, speed) point run (safe = 1/0). Direction: where the wind comes from,\n"
-       "# clockwise from the bow (0 deg at the top); radius: WOD speed in knots.\n"
-       "set terminal svg size 720,720 dynamic font 'Helvetica,12' background '#ffffff'\n"
+       "# shol_envelope.csv: the envelope as a closed polygon; shol_points.csv: every\n"
+       "# (direction, speed) point run (safe = 1/0, failed = 1 if a transient failed);\n"
+       "# shol_compare_K.csv: envelopes overlaid with --compare. Direction: where the wind\n"
+       "# comes from, clockwise from the bow (0 deg at the top); radius: WOD speed in knots.\n"
+       "set terminal svg size 720,720 dynamic noenhanced font 'Helvetica,12' "
+       "background '#ffffff'\n"
        "set output 'shol.svg'\n"
        "set datafile separator ','\n"
        "set polar\n"
@@ -578,22 +642,23 @@ std::string shol_gnuplot_script(const std::string& title, double max_speed_kt,
        "set grid polar 30 lt 1 lc rgb '#cccccc' lw 0.5\n"
        "set key outside bottom center horizontal\n"
        "set title "
-    << quoted(title) << " . \"\\n\" . "
-    << quoted("wind from (deg clockwise from the bow, 0 = headwind); radius: WOD speed (kt)")
+    << gnuplot_quote(title) << " . \"\\n\" . "
+    << gnuplot_quote("wind from (deg clockwise from the bow, 0 = headwind); radius: WOD speed (kt)")
     << "\n"
        "plot 'shol_envelope.csv' using 1:2 with filledcurves closed lc rgb '#9fd89f' "
        "fs transparent solid 0.5 title 'safe (this study)', \\\n"
        "     'shol_envelope.csv' using 1:2 with lines lw 2 lc rgb '#1b7a1b' notitle, \\\n"
-       "     'shol_points.csv' using 1:($3 == 0 ? $2 : 1/0) with points pt 2 ps 0.9 "
-       "lc rgb '#d62728' title 'unsafe case', \\\n"
+       "     'shol_points.csv' using 1:($3 == 0 && $7 == 0 ? $2 : 1/0) with points pt 2 ps 0.9 "
+       "lc rgb '#d62728' title 'criterion exceeded', \\\n"
+       "     'shol_points.csv' using 1:($7 == 1 ? $2 : 1/0) with points pt 8 ps 1.1 "
+       "lc rgb '#000000' title 'transient failed (counted unsafe)', \\\n"
        "     'shol_points.csv' using 1:($3 == 1 ? $2 : 1/0) with points pt 7 ps 0.3 "
        "lc rgb '#1b7a1b' title 'safe case'";
   const char* colors[] = {"#1f77b4", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   for (std::size_t i = 0; i < overlays.size(); ++i) {
-    const std::string csv =
-        (std::filesystem::absolute(overlays[i].folder) / "shol_envelope.csv").string();
-    s << ", \\\n     " << quoted(csv) << " using 1:2 with lines lw 2 dt " << (i % 4 + 2)
-      << " lc rgb '" << colors[i % 6] << "' title " << quoted(overlays[i].label);
+    s << ", \\\n     " << gnuplot_quote(overlay_file_name(i)) << " using 1:2 with lines lw 2 dt "
+      << (i % 4 + 2) << " lc rgb '" << colors[i % 6] << "' title "
+      << gnuplot_quote(overlays[i].label);
   }
   s << "\n";
   return s.str();

@@ -29,6 +29,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -148,6 +149,10 @@ SholResult run_shol(const SholSearch& search, const SholCriteria& criteria,
                     const CaseEvaluator& evaluate, const PassCallback& on_pass = {},
                     const ProgressCallback& progress = {});
 
+/// What failed transients (counted unsafe either way) do to the exit status
+/// of `bladesail shol`: kFail exits 1 after writing the results, kReport 0.
+enum class FailurePolicy { kFail, kReport };
+
 /// A SHOL file read and checked: the rotor, the case without its wind, the
 /// environment data (read once) and the sweep settings.
 struct SholProblem {
@@ -160,6 +165,7 @@ struct SholProblem {
   bool turbulent = false;
   SholSearch search;
   SholCriteria criteria;
+  FailurePolicy failure_policy = FailurePolicy::kFail;
 
   /// The case of one transient (wind, initial azimuth, seed). Throws
   /// InputError if the airwake data cannot serve that wind.
@@ -171,7 +177,17 @@ struct SholProblem {
 /// Reads and validates a SHOL file and the files it refers to; throws InputError.
 SholProblem load_shol(const std::filesystem::path& file);
 
-/// The shol.json document (settings, envelope, every point and run).
+/// One failed transient and why it failed.
+struct SholFailure {
+  double direction_deg = 0.0, speed_kt = 0.0, initial_azimuth_deg = 0.0;
+  std::int64_t seed = 1;
+  std::string reason;
+};
+/// Every failed transient, in the order run.
+std::vector<SholFailure> failures_of(const SholResult& result);
+
+/// The shol.json document (settings, failure policy, envelope, every point
+/// and run, the failed transients with their reasons).
 nlohmann::json shol_json(const SholProblem& problem, const SholResult& result);
 /// shol.csv: one row per direction (the envelope).
 void write_shol_csv(const SholResult& result, const std::filesystem::path& file);
@@ -179,19 +195,32 @@ void write_shol_csv(const SholResult& result, const std::filesystem::path& file)
 /// directions in increasing order, the first repeated at +360 deg, the speed
 /// interpolated linearly in direction at least every degree in between.
 void write_shol_envelope_csv(const SholResult& result, const std::filesystem::path& file);
-/// shol_points.csv: one row per (direction, speed) point run.
+/// shol_points.csv: one row per (direction, speed) point run; `failed` is 1
+/// when a transient of the point failed (the point is then unsafe too).
 void write_shol_points_csv(const SholResult& result, const std::filesystem::path& file);
+// Every writer above replaces its file atomically and throws OutputError
+// (core/output_file.hpp).
 
-/// Another SHOL result folder to overlay on the plot.
+/// Another SHOL result's envelope, overlaid on the plot.
 struct PlotOverlay {
-  std::string label;
-  std::filesystem::path folder;  ///< Holds shol.csv (and shol_points.csv).
+  std::string label;                               ///< The other SHOL's name.
+  std::vector<std::pair<double, double>> polygon;  ///< (direction_deg, limit_kt).
 };
+/// Reads the name in FOLDER/shol.json and the polygon in
+/// FOLDER/shol_envelope.csv; throws InputError if either is missing or bad.
+PlotOverlay read_plot_overlay(const std::filesystem::path& folder);
+/// "shol_compare_K.csv" (K = k + 1): where overlay k is copied in the output
+/// folder, so the script names no path from outside it.
+std::string overlay_file_name(std::size_t k);
+/// Writes the overlay's polygon as direction_deg,limit_kt.
+void write_overlay_csv(const PlotOverlay& overlay, const std::filesystem::path& file);
 
-/// The gnuplot script that draws DIR/shol.svg from DIR/shol_envelope.csv
-/// and DIR/shol_points.csv (run with DIR as working directory): polar plot,
-/// direction clockwise from the bow at the top, WOD speed radial, safe
-/// region shaded, unsafe points marked; overlays as further envelopes.
+/// The gnuplot script that draws DIR/shol.svg from DIR/shol_envelope.csv,
+/// DIR/shol_points.csv and DIR/shol_compare_K.csv (run with DIR as working
+/// directory): polar plot, direction clockwise from the bow at the top, WOD
+/// speed radial, safe region shaded, criterion exceedances and failed
+/// transients marked differently; overlays as further envelopes. The title
+/// and labels are data (gnuplot_quote), never script text.
 std::string shol_gnuplot_script(const std::string& title, double max_speed_kt,
                                 const std::vector<PlotOverlay>& overlays);
 

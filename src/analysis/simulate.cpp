@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
+#include <exception>
 #include <iomanip>
+#include <ostream>
 #include <sstream>
 
 #include "aero/leishman_beddoes.hpp"
@@ -14,6 +15,7 @@
 #include "analysis/torque_coupling.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
+#include "core/output_file.hpp"
 #include "core/units.hpp"
 #include "dynamics/modal_basis.hpp"
 #include "dynamics/shaft_torque.hpp"
@@ -305,9 +307,19 @@ std::vector<BladeRun> run_blades(const rotor::Rotor& rotor, const Case& c,
                                  const SolverOptions& options, const Prepared& prepared) {
   const int blades = rotor.hub.blades;
   std::vector<BladeRun> runs(static_cast<std::size_t>(blades));
+  // An exception must not leave an OpenMP region (std::terminate): each
+  // blade's is kept and the first rethrown after the region.
+  std::vector<std::exception_ptr> errors(runs.size());
 #pragma omp parallel for num_threads(options.threads) schedule(static, 1)
   for (int b = 0; b < blades; ++b) {
-    runs[static_cast<std::size_t>(b)] = run_blade(rotor, c, options, prepared, b);
+    try {
+      runs[static_cast<std::size_t>(b)] = run_blade(rotor, c, options, prepared, b);
+    } catch (...) {
+      errors[static_cast<std::size_t>(b)] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
   }
   return runs;
 }
@@ -443,13 +455,15 @@ json Result::metrics_json() const {
 }
 
 void History::write_csv(const std::filesystem::path& file) const {
-  std::ofstream out(file);
+  AtomicFile csv(file);
+  std::ostream& out = csv.stream();
   for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
   out << "\n" << std::setprecision(8);
   for (const auto& row : rows) {
     for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
     out << "\n";
   }
+  csv.commit();
 }
 
 }  // namespace bladesail::analysis

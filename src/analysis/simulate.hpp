@@ -97,6 +97,7 @@ LoadedCase load_case(const std::filesystem::path& file);
 struct History {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
+  /// Writes the table atomically (core/output_file.hpp); throws OutputError.
   void write_csv(const std::filesystem::path& file) const;
 };
 

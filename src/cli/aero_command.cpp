@@ -2,7 +2,6 @@
 // motion. Writes DIR/loads.csv (t_s,alpha_deg,cl,cd,cm,cn,cc) and prints a
 // one-line summary, or the summary as JSON with --json. Writes nothing else.
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <ostream>
 
@@ -11,22 +10,22 @@
 #include "aero/section_driver.hpp"
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
-#include "core/error.hpp"
+#include "core/output_file.hpp"
 
 namespace bladesail::cli {
 
 namespace {
 
 void write_loads_csv(const std::filesystem::path& file, const aero::SectionRun& run) {
-  std::ofstream out(file);
-  if (!out) throw ComputationError("cannot write " + file.string());
+  AtomicFile csv(file);
+  std::ostream& out = csv.stream();
   out << "t_s,alpha_deg,cl,cd,cm,cn,cc\n";
   out.precision(10);
   for (const auto& s : run.samples) {
     out << s.t_s << ',' << s.alpha_deg << ',' << s.cl << ',' << s.cd << ',' << s.cm << ',' << s.cn
         << ',' << s.cc << '\n';
   }
-  if (!out) throw ComputationError("error while writing " + file.string());
+  csv.commit();
 }
 
 }  // namespace
@@ -47,10 +46,8 @@ void add_aero_command(CLI::App& app, const Streams& io, Action& action) {
   cmd->callback([&io, &action, options] {
     action = [&io, options] {
       const aero::SectionCase c = aero::load_section_case(options->file);
+      prepare_output_dir(options->out, "--out");
       const aero::SectionRun run = aero::run_section(c);
-      std::error_code ec;
-      std::filesystem::create_directories(options->out, ec);
-      if (ec) throw ComputationError("cannot create " + options->out + ": " + ec.message());
       const std::filesystem::path csv = std::filesystem::path(options->out) / "loads.csv";
       write_loads_csv(csv, run);
       if (options->json) {

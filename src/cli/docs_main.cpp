@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/docs.hpp"
+#include "core/output_file.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -23,6 +24,11 @@ int main(int argc, char** argv) {
     std::cerr << "bladesail_docs: " << argv[1] << " lacks the generated-section markers\n";
     return 2;
   }
-  std::ofstream(argv[1]) << *updated;
+  try {
+    bladesail::write_file_atomic(argv[1], *updated);
+  } catch (const std::exception& e) {
+    std::cerr << "bladesail_docs: " << e.what() << "\n";
+    return 1;
+  }
   return 0;
 }

@@ -1,7 +1,6 @@
 // `bladesail modal ROTOR.json`: natural frequencies vs rotor speed (fan diagram).
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <memory>
 #include <ostream>
@@ -13,6 +12,7 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 #include "core/units.hpp"
 #include "rotor/rotor.hpp"
 #include "structure/blade_model.hpp"
@@ -98,10 +98,8 @@ void print_table(const Json& fan, std::ostream& out) {
 
 // DIR/fan.csv: one row per speed, frequency (per rev, or rad/s at rest) and type per mode.
 void write_csv(const Json& fan, const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path file = std::filesystem::path(dir) / "fan.csv";
-  std::ofstream csv(file);
-  if (!csv) throw InputError(dir, "", "cannot write " + file.string());
+  AtomicFile file(std::filesystem::path(dir) / "fan.csv");
+  std::ostream& csv = file.stream();
   csv << "# bladesail modal: " << fan["rotor"].get<std::string>() << ", "
       << fan["root"].get<std::string>() << " root\n";
   const std::size_t n = fan["speeds"].front()["modes"].size();
@@ -116,6 +114,7 @@ void write_csv(const Json& fan, const std::string& dir) {
     }
     csv << "\n";
   }
+  file.commit();
 }
 
 int run_modal(const ModalOptions& o, const Streams& io) {
@@ -125,6 +124,7 @@ int run_modal(const ModalOptions& o, const Streams& io) {
     }
   }
   const rotor::Rotor rotor = rotor::load_rotor(o.rotor);
+  if (!o.out.empty()) prepare_output_dir(o.out, "--out");
   structure::StructureOptions so;
   so.collective_rad = units::deg(o.collective_deg);
   std::unique_ptr<structure::BladeModel> model;

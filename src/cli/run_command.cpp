@@ -1,12 +1,13 @@
 // `bladesail run CASE.json --out DIR [--json]`: one transient; writes
 // DIR/metrics.json and DIR/history.csv and prints the headline metrics.
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 
 #include "analysis/simulate.hpp"
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "core/output_file.hpp"
 
 namespace bladesail::cli {
 
@@ -28,18 +29,19 @@ void add_run_command(CLI::App& app, const Streams& io, Action& action) {
     action = [&io, o] {
       analysis::LoadedCase lc = analysis::load_case(o->file);
       lc.solver.threads = o->threads;
+      prepare_output_dir(o->out, "--out");
       const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
-      std::filesystem::create_directories(o->out);
       nlohmann::json metrics = r.metrics_json();
       metrics["case"] = lc.c.name;
       metrics["rotor"] = lc.rotor.name;
-      std::ofstream(std::filesystem::path(o->out) / "metrics.json") << metrics.dump(2) << "\n";
-      // A failed run leaves no history: its rows are not results.
       const std::filesystem::path history = std::filesystem::path(o->out) / "history.csv";
-      if (r.ok) {
-        r.history.write_csv(history);
-      } else {
-        std::filesystem::remove(history);
+      // history.csv first: metrics.json, written last, says what the folder holds.
+      if (r.ok) r.history.write_csv(history);
+      write_file_atomic(std::filesystem::path(o->out) / "metrics.json", metrics.dump(2) + "\n");
+      // A failed run leaves no history: its rows are not results.
+      std::error_code ec;
+      if (!r.ok && !std::filesystem::remove(history, ec) && ec) {
+        throw OutputError("cannot remove the stale " + history.string() + ": " + ec.message());
       }
       if (o->json) {
         io.out << metrics.dump(2) << "\n";

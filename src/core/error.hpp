@@ -5,6 +5,8 @@
 // and what was expected, so a user can fix all of them in one pass.
 // ComputationError: valid input, but the computation could not be completed
 // (exit code 1), e.g. a singular matrix or an eigen-solver that did not converge.
+// OutputError: a result could not be written (exit code 1); the message names
+// the path and the operating system's reason (core/output_file.hpp).
 #pragma once
 
 #include <stdexcept>
@@ -35,6 +37,11 @@ class InputError : public std::runtime_error {
 };
 
 class ComputationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class OutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

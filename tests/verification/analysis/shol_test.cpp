@@ -282,7 +282,7 @@ TEST(Shol, RealSweepIsConsistentWithDirectRunsAndIsWrittenOut) {
   EXPECT_EQ(j["envelope"].size(), 2u);
   EXPECT_EQ(j["points"].size(), r.points.size());
   EXPECT_TRUE(j["points"][0]["runs"][0]["metrics"].contains("blades"));
-  const std::string gp = shol_gnuplot_script("t", 40.0, {{"other", fs::temp_directory_path()}});
+  const std::string gp = shol_gnuplot_script("t", 40.0, {{"other", {{0.0, 10.0}, {360.0, 10.0}}}});
   EXPECT_NE(gp.find("set theta top clockwise"), std::string::npos);
   EXPECT_NE(gp.find("shol_envelope.csv"), std::string::npos);
 }

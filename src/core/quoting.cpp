@@ -1,0 +1,56 @@
+#include "core/quoting.hpp"
+
+namespace bladesail {
+
+namespace {
+
+bool is_control(char ch) {
+  const auto byte = static_cast<unsigned char>(ch);
+  return byte < 0x20 || byte == 0x7f;
+}
+
+}  // namespace
+
+std::string gnuplot_quote(std::string_view text) {
+  std::string q = "'";
+  for (const char ch : text) {
+    if (is_control(ch)) continue;
+    if (ch == '\'') q += '\'';
+    q += ch;
+  }
+  return q + "'";
+}
+
+std::string html_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      case '\t':
+      case '\n':
+      case '\r':
+        out += ch;
+        break;
+      default:
+        if (!is_control(ch)) out += ch;
+    }
+  }
+  return out;
+}
+
+}  // namespace bladesail

@@ -1,0 +1,23 @@
+// The one way any text from an input (a SHOL name, a label, a path) reaches
+// a script or a document another program interprets. Gnuplot executes
+// backquotes, macros and new lines in its script text, and HTML interprets
+// markup: names are data, never code.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace bladesail {
+
+/// A gnuplot single-quoted string literal holding `text`: gnuplot expands
+/// nothing inside single quotes except '' (a quote), so every ' is doubled;
+/// control characters (bytes below 0x20, including new lines, and 0x7f),
+/// which could end the script line, are removed. UTF-8 passes unchanged.
+std::string gnuplot_quote(std::string_view text);
+
+/// `text` safe in HTML element content and in single- or double-quoted
+/// attribute values: & < > " ' as character references; control characters
+/// other than tab, line feed and carriage return (invalid in HTML) removed.
+std::string html_escape(std::string_view text);
+
+}  // namespace bladesail

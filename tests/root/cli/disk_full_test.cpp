@@ -1,0 +1,77 @@
+// A full disk (a small tmpfs mounted by the test; root only, label `root`):
+// `bladesail run` exits 1 with the reason and the results of the previous run
+// in the folder stay as they were. Skipped when not root or when mounting is
+// not permitted (e.g. in an unprivileged container).
+#include <sys/mount.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "unit/cli/tiny_inputs.hpp"
+
+namespace bladesail::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::read_text;
+
+class DiskFullTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (geteuid() != 0) GTEST_SKIP() << "needs root to mount a tmpfs";
+    dir_ = fs::temp_directory_path() / "bladesail_disk_full_test";
+    if (fs::exists(dir_ / "disk")) ::umount2((dir_ / "disk").c_str(), MNT_DETACH);
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "disk");
+    if (::mount("tmpfs", (dir_ / "disk").c_str(), "tmpfs", 0, "size=1m") != 0) {
+      GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+    }
+    mounted_ = true;
+  }
+  void TearDown() override {
+    if (mounted_) ::umount2((dir_ / "disk").c_str(), MNT_DETACH);
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+
+  /// Fills the tmpfs: writes until the file system refuses.
+  void fill_disk() const {
+    std::ofstream filler(dir_ / "disk" / "filler", std::ios::binary);
+    const std::string block(4096, 'f');
+    while (filler.write(block.data(), static_cast<std::streamsize>(block.size()))) {
+    }
+  }
+
+  fs::path dir_;
+  bool mounted_ = false;
+};
+
+TEST_F(DiskFullTest, AWriteToAFullDiskExitsOneAndLeavesThePreviousResults) {
+  const fs::path out = dir_ / "disk" / "out";
+  const fs::path first = testing::write_tiny_case(dir_, "first.json", {{"name", "first"}});
+  const testing::CliResult ok = testing::run_cli({"run", first.string(), "--out", out.string()});
+  ASSERT_EQ(ok.code, kExitOk) << ok.err;
+  const std::string metrics = read_text(out / "metrics.json");
+  const std::string history = read_text(out / "history.csv");
+  ASSERT_NE(metrics.find("\"first\""), std::string::npos);
+
+  fill_disk();
+  const fs::path second = testing::write_tiny_case(dir_, "second.json", {{"name", "second"}});
+  const testing::CliResult full = testing::run_cli({"run", second.string(), "--out", out.string()});
+  EXPECT_EQ(full.code, kExitFailed) << full.err;
+  EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
+  EXPECT_NE(full.err.find(out.string()), std::string::npos) << full.err;
+  EXPECT_EQ(read_text(out / "metrics.json"), metrics);
+  EXPECT_EQ(read_text(out / "history.csv"), history);
+  for (const fs::directory_entry& e : fs::directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(name == "metrics.json" || name == "history.csv") << name;
+  }
+}
+
+}  // namespace
+}  // namespace bladesail::cli
