@@ -24,7 +24,9 @@ std::string read_text(const fs::path& file) {
 class ProcessTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "bladesail_process_test";
+    dir_ = fs::temp_directory_path() /
+           ("bladesail_process_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
