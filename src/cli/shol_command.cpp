@@ -36,13 +36,24 @@ void write_results(const analysis::SholProblem& p, const analysis::SholResult& r
   write_file_atomic(out / "shol.json", analysis::shol_json(p, r).dump(1) + "\n");
 }
 
+/// "shol_compare_K.csv" for a number K: an overlay written by an earlier run.
+bool is_overlay_file(const std::string& name) {
+  const std::string prefix = "shol_compare_", suffix = ".csv";
+  if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+    return false;
+  }
+  const std::string k = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  return k.find_first_not_of("0123456789") == std::string::npos;
+}
+
 /// Removes the plot of an earlier run in DIR, so that no plot older than the
 /// results can remain (the new one is drawn at the end, or is missing).
 void remove_stale_plot(const fs::path& out) {
   std::vector<fs::path> stale{out / "shol.svg", out / "shol_gnuplot.log"};
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(out, ec)) {
-    if (e.path().filename().string().rfind("shol_compare_", 0) == 0) stale.push_back(e.path());
+    if (is_overlay_file(e.path().filename().string())) stale.push_back(e.path());
   }
   if (ec) throw OutputError("cannot list " + out.string() + ": " + ec.message());
   for (const fs::path& f : stale) {

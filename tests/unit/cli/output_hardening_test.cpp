@@ -206,7 +206,8 @@ class ScopedEnv {
 TEST_F(OutputTest, APlotThatCannotBeDrawnLeavesNoOldPlot) {
   const fs::path out = dir_ / "out";
   fs::create_directories(out);
-  for (const char* f : {"shol.svg", "shol_gnuplot.log", "shol_compare_3.csv"}) {
+  for (const char* f :
+       {"shol.svg", "shol_gnuplot.log", "shol_compare_3.csv", "shol_compare_x.csv"}) {
     std::ofstream(out / f) << "from an earlier run\n";
   }
   const fs::path shol = testing::write_tiny_shol(dir_, "s.json", "s");
@@ -221,6 +222,7 @@ TEST_F(OutputTest, APlotThatCannotBeDrawnLeavesNoOldPlot) {
   EXPECT_FALSE(fs::exists(out / "shol.svg"));
   EXPECT_FALSE(fs::exists(out / "shol_gnuplot.log"));
   EXPECT_FALSE(fs::exists(out / "shol_compare_3.csv"));
+  EXPECT_TRUE(fs::exists(out / "shol_compare_x.csv"));  // not ours: left alone
   EXPECT_TRUE(fs::exists(out / "shol.gp"));
   EXPECT_TRUE(fs::exists(out / "shol.json"));
 }
