@@ -1,6 +1,7 @@
 #include "analysis/simulate.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -459,10 +460,21 @@ void History::write_csv(const std::filesystem::path& file) const {
   AtomicFile csv(file);
   std::ostream& out = csv.stream();
   for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
-  out << "\n" << std::setprecision(8);
+  out << "\n";
+  // %.8g through to_chars: the same text as the stream at precision 8, at a
+  // tenth of the cost (the history is written for every transient).
+  std::string line;
+  char number[32];
   for (const auto& row : rows) {
-    for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
-    out << "\n";
+    line.clear();
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i) line += ',';
+      const auto r = std::to_chars(number, number + sizeof number, row[i],
+                                   std::chars_format::general, 8);
+      line.append(number, r.ptr);
+    }
+    line += '\n';
+    out << line;
   }
   csv.commit();
 }
