@@ -33,6 +33,18 @@ bladesail_require(PKG_CONFIG_FOUND pkg-config "pkg-config")
 pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
 bladesail_require(IPOPT_FOUND coinor-libipopt-dev "Ipopt")
 
+# xxHash (content hashes of input files, recorded in every result's provenance).
+find_path(XXHASH_INCLUDE_DIR xxhash.h)
+find_library(XXHASH_LIBRARY xxhash)
+set(_xxhash_ok TRUE)
+if(NOT XXHASH_INCLUDE_DIR OR NOT XXHASH_LIBRARY)
+  set(_xxhash_ok FALSE)
+endif()
+bladesail_require(_xxhash_ok libxxhash-dev "xxHash")
+add_library(bladesail_xxhash INTERFACE)
+target_include_directories(bladesail_xxhash INTERFACE ${XXHASH_INCLUDE_DIR})
+target_link_libraries(bladesail_xxhash INTERFACE ${XXHASH_LIBRARY})
+
 # SuiteSparse 5.x ships no CMake package: find the libraries and headers directly.
 find_path(SUITESPARSE_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse)
 set(_suitesparse_ok TRUE)

@@ -14,7 +14,11 @@ function(bladesail_module name)
   endif()
 endfunction()
 
-bladesail_module(core DEPENDS Eigen3::Eigen nlohmann_json::nlohmann_json)
+bladesail_module(core DEPENDS Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE_DEPENDS bladesail_xxhash)
+# The program version recorded in results (core/version.hpp).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS BLADESAIL_VERSION="${PROJECT_VERSION}")
 bladesail_module(rotor DEPENDS bladesail_core)
 bladesail_module(structure DEPENDS bladesail_rotor PRIVATE_DEPENDS bladesail_suitesparse)
 bladesail_module(aero DEPENDS bladesail_core)

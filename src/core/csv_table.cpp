@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace bladesail {
 
@@ -83,11 +83,10 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& label) {
 }
 
 CsvTable CsvTable::read(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open the file (does it exist?)");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path.string());
+  const InputFile file = read_input_file(path);
+  CsvTable t = parse(file.bytes, path.string());
+  t.source_ = file.source;
+  return t;
 }
 
 bool CsvTable::has_column(const std::string& name) const {

@@ -8,11 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "core/input_file.hpp"
+
 namespace bladesail {
 
 class CsvTable {
  public:
-  /// Reads `path`; throws InputError (file, "line N", reason) on a bad file.
+  /// Reads `path` (core/input_file.hpp: regular files within the size limit);
+  /// throws InputError (file, "line N", reason) on a bad file.
   static CsvTable read(const std::filesystem::path& path);
   /// Parses `text`; `label` names the source in messages.
   static CsvTable parse(const std::string& text, const std::string& label);
@@ -27,9 +30,12 @@ class CsvTable {
   /// Comment lines (without the leading '#'), in order.
   const std::vector<std::string>& comments() const { return comments_; }
   const std::string& label() const { return label_; }
+  /// The file read (empty path for parsed text), for provenance.
+  const SourceFile& source() const { return source_; }
 
  private:
   std::string label_;
+  SourceFile source_;
   std::vector<std::string> columns_;
   std::vector<std::vector<double>> data_;  // data_[column][row]
   std::vector<std::string> comments_;

@@ -1,9 +1,7 @@
 #include "core/json_file.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "core/error.hpp"
+#include "core/json_scan.hpp"
 
 namespace bladesail {
 
@@ -24,8 +22,9 @@ std::string line_and_column(const std::string& text, std::size_t byte) {
 }  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& file_label) {
+  nlohmann::json value;
   try {
-    return nlohmann::json::parse(text);
+    value = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     std::string what = e.what();
     // Strip nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: ".
@@ -33,15 +32,26 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file_
     throw InputError(
         file_label, "",
         "malformed JSON at " + line_and_column(text, e.byte == 0 ? 0 : e.byte - 1) + ": " + what);
+  } catch (const nlohmann::json::out_of_range&) {
+    // A number beyond the double range (406); nlohmann gives no position, the scan does.
+    std::vector<InputIssue> issues = scan_json_text(text, file_label);
+    if (issues.empty()) issues.push_back({file_label, "", "a number is outside the double range"});
+    throw InputError(std::move(issues));
   }
+  // nlohmann keeps the last of duplicate keys silently: a typo must not pass.
+  if (std::vector<InputIssue> issues = scan_json_text(text, file_label); !issues.empty()) {
+    throw InputError(std::move(issues));
+  }
+  return value;
+}
+
+JsonInput read_json_input(const std::filesystem::path& path) {
+  InputFile file = read_input_file(path);
+  return {parse_json_text(file.bytes, path.string()), std::move(file.source)};
 }
 
 nlohmann::json read_json_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open the file (does it exist?)");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse_json_text(buffer.str(), path.string());
+  return read_json_input(path).value;
 }
 
 }  // namespace bladesail

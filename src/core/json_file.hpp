@@ -1,5 +1,7 @@
-// Reading JSON input files with errors a user can act on: a missing file or a
-// syntax error is reported as an InputError naming the line and column.
+// Reading JSON input files with errors a user can act on: a file that is not
+// a regular file or is too large (core/input_file.hpp), a syntax error, a
+// number outside the double range and a duplicate key are each reported as
+// an InputError naming the file and the line and column.
 #pragma once
 
 #include <filesystem>
@@ -7,9 +9,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/input_file.hpp"
+
 namespace bladesail {
 
-/// Parses the file at `path`. Throws InputError if it cannot be read or parsed.
+/// A parsed JSON input file and where it came from (for provenance).
+struct JsonInput {
+  nlohmann::json value;
+  SourceFile source;
+};
+
+/// Reads and parses the file at `path`. Throws InputError if it cannot be read or parsed.
+JsonInput read_json_input(const std::filesystem::path& path);
+
+/// read_json_input() without the source.
 nlohmann::json read_json_file(const std::filesystem::path& path);
 
 /// Parses `text` as if it were the content of `file_label` (used in messages).

@@ -273,9 +273,15 @@ void validate_node(const json& value, const Node& node, const Report& report,
       }
       const std::filesystem::path resolved = report.context().base_dir / value.get<std::string>();
       std::error_code ec;
-      if (!std::filesystem::is_regular_file(resolved, ec)) {
+      if (!std::filesystem::exists(resolved, ec)) {
         report.add(pointer, "file not found: \"" + value.get<std::string>() + "\" (looked for " +
                                 resolved.lexically_normal().string() + ")");
+      } else if (!std::filesystem::is_regular_file(resolved, ec)) {
+        // A FIFO or device would block or never end (core/input_file.hpp).
+        report.add(pointer, "\"" + value.get<std::string>() + "\" (" +
+                                resolved.lexically_normal().string() +
+                                ") is not a regular file (a directory, FIFO or device); inputs are "
+                                "read only from regular files");
       } else if (!node.reference_kind.empty() && report.context().check_reference) {
         report.context().check_reference(resolved, node.reference_kind, report.issues());
       }

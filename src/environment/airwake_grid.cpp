@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/csv_table.hpp"
+#include "core/input_file.hpp"
 
 namespace bladesail::environment {
 
@@ -330,7 +331,9 @@ AirwakeDataSet read_airwake_csv(const std::filesystem::path& file) {
     r.z = three_d ? get("z_m") : 0.0;
     for (int c = 0; c < (n_int ? 6 : 3); ++c) r.values[c] = get(kValueColumns[c]);
   }
-  return build_data_set(records, label, three_d, n_int == 3, t.comments());
+  AirwakeDataSet data = build_data_set(records, label, three_d, n_int == 3, t.comments());
+  data.source = t.source();
+  return data;
 }
 
 void write_airwake_csv(const AirwakeDataSet& data, std::ostream& out) {
@@ -653,11 +656,10 @@ AirwakeDataSet parse_airwake_tecplot(const std::string& text, const std::string&
 }
 
 AirwakeDataSet read_airwake_tecplot(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "", "cannot open the file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parse_airwake_tecplot(s.str(), file.string());
+  const InputFile in = read_input_file(file);
+  AirwakeDataSet data = parse_airwake_tecplot(in.bytes, file.string());
+  data.source = in.source;
+  return data;
 }
 
 AirwakeDataSet read_airwake_file(const std::filesystem::path& file) {

@@ -38,6 +38,7 @@
 #include <Eigen/Core>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace bladesail::environment {
 
@@ -104,6 +105,7 @@ struct AirwakeDataSet {
   bool has_intensities = false;       ///< intensity_* given.
   std::vector<Entry> entries;         ///< Sorted by spot, then direction.
   std::vector<std::string> comments;  ///< Header/provenance lines.
+  SourceFile source;                  ///< The file read (empty path if parsed from text).
 
   std::vector<int> spots() const;
   std::vector<double> directions(int spot) const;
