@@ -105,10 +105,15 @@ Coefficients AirfoilTable::at(const Bracket& b) const {
   return {s.cl + b.t * s.dcl, s.cd + b.t * s.dcd, s.cm + b.t * s.dcm};
 }
 
-AirfoilTable AirfoilTable::read_csv(const std::filesystem::path& file) {
-  const CsvTable t = CsvTable::read(file);
+namespace {
+AirfoilTable table_from_csv(const CsvTable& t) {
   return AirfoilTable(t.column("alpha_deg"), t.column("cl"), t.column("cd"), t.column("cm"),
-                      file.string());
+                      t.label());
+}
+}  // namespace
+
+AirfoilTable AirfoilTable::read_csv(const std::filesystem::path& file) {
+  return table_from_csv(CsvTable::read(file));
 }
 
 Coefficients AirfoilTable::at(double alpha_rad) const {
@@ -228,6 +233,12 @@ Node make_airfoil_schema() {
                               .refers_to("airfoil_table"),
                           "no spoiler: a deployment fraction is ignored"),
           optional("leishman_beddoes", make_lb_schema(), json::object()),
+          optional_absent("max_mach",
+                          dimless("Highest Mach number the tables hold for (their test "
+                                  "conditions). A case whose advancing tip goes faster runs "
+                                  "with a warning.")
+                              .positive(),
+                          "the tables' Mach range is not checked"),
           optional_absent("sources",
                           map_of(string("Where the value came from."),
                                  "Provenance notes, keyed by JSON pointer."),
@@ -257,13 +268,15 @@ const schema::Node& airfoil_schema() {
 Airfoil airfoil_from_json(const json& j, const std::filesystem::path& base_dir,
                           const std::string& label) {
   (void)label;
-  const AirfoilTable clean =
-      AirfoilTable::read_csv((base_dir / j["table"].get<std::string>()).lexically_normal());
+  std::vector<SourceFile> source_files;
+  auto read_table = [&](const char* key) {
+    const CsvTable t = CsvTable::read((base_dir / j[key].get<std::string>()).lexically_normal());
+    source_files.push_back(t.source());
+    return table_from_csv(t);
+  };
+  const AirfoilTable clean = read_table("table");
   std::optional<AirfoilTable> spoiler;
-  if (j.contains("spoiler_table")) {
-    spoiler = AirfoilTable::read_csv(
-        (base_dir / j["spoiler_table"].get<std::string>()).lexically_normal());
-  }
+  if (j.contains("spoiler_table")) spoiler = read_table("spoiler_table");
   const json& l = j["leishman_beddoes"];
   LbConstants c;
   const bool fit_slope = !l.contains("cn_alpha_per_rad");
@@ -289,14 +302,20 @@ Airfoil airfoil_from_json(const json& j, const std::filesystem::path& base_dir,
   c.b2_inc = l["b2_incompressible"];
   c.mach_incompressible = l["mach_incompressible"];
   c.mach_compressible = l["mach_compressible"];
-  return Airfoil(j["name"].get<std::string>(), clean, spoiler, c, fit_slope, fit_zero);
+  Airfoil airfoil(j["name"].get<std::string>(), clean, spoiler, c, fit_slope, fit_zero);
+  airfoil.source_files = std::move(source_files);
+  airfoil.document = j;
+  if (j.contains("max_mach")) airfoil.max_mach = j["max_mach"].get<double>();
+  return airfoil;
 }
 
 Airfoil load_airfoil(const std::filesystem::path& file) {
-  const json doc = read_json_file(file);
+  const JsonInput in = read_json_input(file);
   const schema::Context context = schema::context_for_file(file);
-  const json completed = schema::complete(doc, airfoil_schema(), context);
-  return airfoil_from_json(completed, context.base_dir, file.string());
+  const json completed = schema::complete(in.value, airfoil_schema(), context);
+  Airfoil airfoil = airfoil_from_json(completed, context.base_dir, file.string());
+  airfoil.source_files.insert(airfoil.source_files.begin(), in.source);
+  return airfoil;
 }
 
 }  // namespace bladesail::aero

@@ -24,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/input_file.hpp"
 #include "core/schema.hpp"
 
 namespace bladesail::aero {
@@ -114,6 +115,13 @@ class Airfoil {
   /// velocity; the rest of cd is pressure drag, acting in the plane normal to
   /// the span (cross-flow principle; aero/section.hpp, docs/theory/aero.md §3).
   double friction_cd() const { return friction_cd_; }
+
+  /// Provenance: the files it was read from (descriptor, tables) and its
+  /// completed descriptor; empty when built in memory.
+  std::vector<SourceFile> source_files;
+  nlohmann::json document;
+  /// Highest Mach number the tables hold for (descriptor key max_mach); unset: unknown.
+  std::optional<double> max_mach;
 
  private:
   std::string name_;

@@ -132,7 +132,11 @@ Node make_shol_schema() {
           optional("atmosphere", environment::atmosphere_schema(), json::object()),
           optional("aero", aero_options_schema(), json::object()),
           optional("directions_deg", directions, default_directions),
-          optional("max_speed_kt", number("Largest WOD speed swept.").positive(), 60.0),
+          optional("max_speed_kt",
+                   number("Largest WOD speed swept (at most 150 kt, the wind range of a case).")
+                       .positive()
+                       .at_most(150.0),
+                   60.0),
           optional("speed_step_kt", number("Grid spacing of the first pass.").positive(), 10.0),
           optional("speed_tolerance_kt", number("Bisection tolerance.").positive(), 1.0),
           required("criteria", criteria_schema()),

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "analysis/case_schema.hpp"
+#include "analysis/work_limits.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "core/units.hpp"
@@ -361,9 +362,53 @@ SholSearch search_from_json(const json& doc, int blades) {
 
 }  // namespace
 
+void check_sweep(const SholSearch& search, const std::string& file) {
+  const std::vector<double>& d = search.directions_deg;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      if (d[k] == d[i]) {
+        throw InputError(file, "/directions_deg/" + std::to_string(i),
+                         "direction " + std::to_string(d[i]) + " deg is given twice (items " +
+                             std::to_string(k) + " and " + std::to_string(i) +
+                             "): each direction is swept once; remove one");
+      }
+    }
+  }
+  if (search.speed_step_kt < search.speed_tolerance_kt) {
+    throw InputError(file, "/speed_step_kt",
+                     "the grid step " + std::to_string(search.speed_step_kt) +
+                         " kt is finer than the bisection tolerance " +
+                         std::to_string(search.speed_tolerance_kt) +
+                         " kt: the grid would resolve more than asked; use a step of at least "
+                         "the tolerance (the bisection refines between grid speeds)");
+  }
+  const double grid = std::floor(search.max_speed_kt / search.speed_step_kt) + 1.0;
+  if (grid > kMaxSholGridSpeeds) {
+    throw InputError(file, "/speed_step_kt",
+                     "the speed grid has " + std::to_string(static_cast<long long>(grid)) +
+                         " speeds (max_speed_kt / speed_step_kt), more than the limit of " +
+                         std::to_string(kMaxSholGridSpeeds) + ": use a coarser step");
+  }
+  const double bisections =
+      std::max(0.0, std::ceil(std::log2(search.speed_step_kt / search.speed_tolerance_kt)));
+  const double transients = static_cast<double>(search.directions().size()) * (grid + bisections) *
+                            static_cast<double>(search.initial_azimuths_deg.size()) *
+                            static_cast<double>(search.seeds.size());
+  if (transients > kMaxSholTransients) {
+    throw InputError(file, "",
+                     "the sweep may run up to " +
+                         std::to_string(static_cast<long long>(transients)) +
+                         " transients (directions x (grid speeds + bisections) x initial azimuths "
+                         "x seeds), more than the limit of " +
+                         std::to_string(static_cast<long long>(kMaxSholTransients)) +
+                         ": use fewer directions, azimuths or seeds, or a coarser grid");
+  }
+}
+
 SholProblem load_shol(const std::filesystem::path& file) {
   const schema::Context context = schema::context_for_file(file);
-  const json doc = schema::complete(read_json_file(file), shol_schema(), context);
+  const JsonInput in = read_json_input(file);
+  const json doc = schema::complete(in.value, shol_schema(), context);
   SholProblem p;
   p.name = doc["name"];
   p.file = file;
@@ -381,6 +426,9 @@ SholProblem load_shol(const std::filesystem::path& file) {
   if (const std::string why = p.search.validate(); !why.empty()) {
     throw InputError(file.string(), "", why);
   }
+  check_sweep(p.search, file.string());
+  p.warnings = check_work(p.rotor, p.base, p.solver, p.search.max_speed_kt, false, file.string());
+  p.provenance = provenance_of(in.source, "shol", doc, p.rotor, p.base, p.environment);
   return p;
 }
 
@@ -487,6 +535,8 @@ json shol_json(const SholProblem& p, const SholResult& r) {
                      {"failed_transients", r.failed_transients},
                      {"passes", r.passes},
                      {"wall_time_s", r.wall_time_s}};
+  j["warnings"] = p.warnings;
+  j["provenance"] = provenance_json(p.provenance);
   return j;
 }
 

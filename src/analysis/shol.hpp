@@ -160,6 +160,8 @@ struct SholProblem {
   bool turbulent = false;
   SholSearch search;
   SholCriteria criteria;
+  Provenance provenance;              ///< Files read and completed documents.
+  std::vector<std::string> warnings;  ///< Checks that passed with a caveat (work_limits.hpp).
 
   /// The case of one transient (wind, initial azimuth, seed). Throws
   /// InputError if the airwake data cannot serve that wind.
@@ -168,8 +170,18 @@ struct SholProblem {
   CaseMeasures evaluate(const SholCase& sc) const;
 };
 
-/// Reads and validates a SHOL file and the files it refers to; throws InputError.
+/// Reads and validates a SHOL file and the files it refers to, and refuses
+/// unbounded or meaningless sweeps (check_sweep) and transients
+/// (work_limits.hpp); throws InputError.
 SholProblem load_shol(const std::filesystem::path& file);
+
+/// Refuses a sweep whose settings make it meaningless or unbounded: a
+/// direction given twice, a speed grid finer than the bisection tolerance,
+/// more than kMaxSholGridSpeeds grid speeds or an estimate of more than
+/// kMaxSholTransients transients. InputError with `file` and the pointer.
+void check_sweep(const SholSearch& search, const std::string& file);
+inline constexpr int kMaxSholGridSpeeds = 1000;
+inline constexpr double kMaxSholTransients = 1e6;
 
 /// The shol.json document (settings, envelope, every point and run).
 nlohmann::json shol_json(const SholProblem& problem, const SholResult& result);

@@ -12,6 +12,7 @@
 #include "analysis/case_schema.hpp"
 #include "analysis/initial_state.hpp"
 #include "analysis/torque_coupling.hpp"
+#include "analysis/work_limits.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "core/units.hpp"
@@ -107,17 +108,38 @@ SolverOptions validated_solver(const json& doc, const std::string& file) {
   return o;
 }
 
+Provenance provenance_of(const SourceFile& file, const std::string& kind, const json& completed,
+                         const rotor::Rotor& rotor, const Case& c,
+                         const environment::EnvironmentSpec& environment) {
+  Provenance p;
+  p.date_utc = iso8601_utc(std::chrono::system_clock::now());
+  add_source(p.inputs, file);
+  add_sources(p.inputs, rotor.source_files);
+  if (c.airfoil) add_sources(p.inputs, c.airfoil->source_files);
+  add_sources(p.inputs, c.operation.source_files);
+  add_sources(p.inputs, environment.source_files);
+  p.completed[kind] = completed;
+  p.completed["rotor"] = rotor.document;
+  if (c.airfoil) p.completed["airfoil"] = c.airfoil->document;
+  return p;
+}
+
 LoadedCase load_case(const std::filesystem::path& file) {
   const schema::Context context = schema::context_for_file(file);
-  const json doc = schema::complete(read_json_file(file), case_schema(), context);
+  const JsonInput in = read_json_input(file);
+  const json doc = schema::complete(in.value, case_schema(), context);
   LoadedCase out;
   out.rotor = rotor::load_rotor(context.base_dir / doc["rotor"].get<std::string>());
   out.c = case_from_json(doc, context.base_dir, file, out.rotor);
-  out.c.environment =
-      std::make_shared<const environment::ShipEnvironment>(environment::environment_from_case(
-          doc, context.base_dir, turning_of(out.rotor), out.rotor.hub.radius_m, file.string()));
+  const environment::EnvironmentSpec spec =
+      environment::environment_spec_from_case(doc, context.base_dir, file.string());
+  out.c.environment = std::make_shared<const environment::ShipEnvironment>(spec.build(
+      environment::wind_from_json(doc["wind"]), turning_of(out.rotor), out.rotor.hub.radius_m));
   out.c.history_rate_hz = doc["output"]["history_rate_hz"];
   out.solver = validated_solver(doc, file.string());
+  out.warnings = check_work(out.rotor, out.c, out.solver, doc["wind"]["speed_kt"].get<double>(),
+                            true, file.string());
+  out.provenance = provenance_of(in.source, "case", doc, out.rotor, out.c, spec);
   return out;
 }
 

@@ -20,6 +20,7 @@
 
 #include "aero/airfoil.hpp"
 #include "analysis/metrics.hpp"
+#include "analysis/provenance.hpp"
 #include "dynamics/event_driver.hpp"
 #include "environment/environment_loader.hpp"
 #include "operation/operation_loader.hpp"
@@ -69,6 +70,8 @@ struct LoadedCase {
   rotor::Rotor rotor;
   Case c;
   SolverOptions solver;
+  Provenance provenance;              ///< Files read and completed documents.
+  std::vector<std::string> warnings;  ///< Checks that passed with a caveat (work_limits.hpp).
 };
 
 /// The "solver" block of a completed case or SHOL document.
@@ -90,7 +93,15 @@ Case case_from_json(const nlohmann::json& doc, const std::filesystem::path& base
 /// The "solver" block of a completed document, validated (InputError at /solver).
 SolverOptions validated_solver(const nlohmann::json& doc, const std::string& file);
 
-/// Reads and validates a case file and the files it refers to; throws InputError.
+/// The provenance of a result computed from a document of `kind` ("case",
+/// "shol") read from `file`: that file, then the rotor's, the airfoil's, the
+/// operation's and the environment's files; the completed documents.
+Provenance provenance_of(const SourceFile& file, const std::string& kind,
+                         const nlohmann::json& completed, const rotor::Rotor& rotor, const Case& c,
+                         const environment::EnvironmentSpec& environment);
+
+/// Reads and validates a case file and the files it refers to, and refuses
+/// unbounded work (work_limits.hpp); throws InputError.
 LoadedCase load_case(const std::filesystem::path& file);
 
 /// Time histories at the output rate: one row per output instant.

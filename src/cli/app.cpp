@@ -4,6 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/version.hpp"
 
 namespace bladesail::cli {
 
@@ -13,7 +14,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       "engagement and disengagement (blade sailing)",
       "bladesail"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "bladesail 0.1.0");
+  app.set_version_flag("--version", std::string("bladesail ") + program_version());
   const Streams io{out, err};
   Action action;
   add_validate_command(app, io, action);

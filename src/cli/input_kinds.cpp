@@ -5,6 +5,7 @@
 #include "aero/airfoil.hpp"
 #include "aero/section_schema.hpp"
 #include "analysis/case_schema.hpp"
+#include "analysis/shol.hpp"
 #include "core/csv_table.hpp"
 #include "core/json_file.hpp"
 #include "environment/airwake_grid.hpp"
@@ -57,6 +58,19 @@ void check_data_file(const std::filesystem::path& file, const DataKind& kind,
 
 void check_file(const std::filesystem::path& file, const std::string& expected_kind, int depth,
                 std::vector<InputIssue>& issues);
+
+/// A valid case or SHOL file is also loaded, as `run` and `shol` would load
+/// it: the checks that need the rotor and the data (bounded work,
+/// analysis/work_limits.hpp; airwake coverage) then fail in `validate` too.
+void check_work(const std::filesystem::path& file, const std::string& kind,
+                std::vector<InputIssue>& issues) {
+  try {
+    if (kind == "case") (void)analysis::load_case(file);
+    if (kind == "shol") (void)analysis::load_shol(file);
+  } catch (const InputError& e) {
+    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+  }
+}
 
 /// "a rotor", "an airfoil".
 std::string with_article(const std::string& kind) {
@@ -116,7 +130,9 @@ void check_file(const std::filesystem::path& file, const std::string& expected_k
                           kind->name + "\""});
     return;
   }
+  const std::size_t before = issues.size();
   schema::validate(doc, kind->schema(), context_with_references(file, depth), issues);
+  if (issues.size() == before) check_work(file, kind->name, issues);
 }
 
 }  // namespace

@@ -28,11 +28,14 @@ void add_run_command(CLI::App& app, const Streams& io, Action& action) {
     action = [&io, o] {
       analysis::LoadedCase lc = analysis::load_case(o->file);
       lc.solver.threads = o->threads;
+      for (const std::string& w : lc.warnings) io.err << "bladesail run: warning: " << w << "\n";
       const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
       std::filesystem::create_directories(o->out);
       nlohmann::json metrics = r.metrics_json();
       metrics["case"] = lc.c.name;
       metrics["rotor"] = lc.rotor.name;
+      metrics["warnings"] = lc.warnings;
+      metrics["provenance"] = analysis::provenance_json(lc.provenance);
       std::ofstream(std::filesystem::path(o->out) / "metrics.json") << metrics.dump(2) << "\n";
       // A failed run leaves no history: its rows are not results.
       const std::filesystem::path history = std::filesystem::path(o->out) / "history.csv";

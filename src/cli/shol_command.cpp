@@ -81,6 +81,7 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
     action = [&io, o] {
       analysis::SholProblem p = analysis::load_shol(o->file);
       p.search.threads = o->threads;
+      for (const std::string& w : p.warnings) io.err << "bladesail shol: warning: " << w << "\n";
       const fs::path out = o->out;
       fs::create_directories(out);
       const bool tty = &io.err == &std::cerr && isatty(fileno(stderr));

@@ -1,7 +1,6 @@
 #include "environment/environment_loader.hpp"
 
 #include <cmath>
-#include <fstream>
 
 #include "core/csv_table.hpp"
 #include "core/units.hpp"
@@ -19,15 +18,11 @@ std::filesystem::path resolve(const std::filesystem::path& base, const std::stri
 
 }  // namespace
 
-void check_spectrum_file(const std::filesystem::path& file, std::vector<InputIssue>& issues) {
-  const std::string label = file.string();
-  CsvTable t;
-  try {
-    t = CsvTable::read(file);
-  } catch (const InputError& e) {
-    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
-    return;
-  }
+namespace {
+
+/// The checks of a spectrum table, appending issues.
+void check_spectrum_table(const CsvTable& t, std::vector<InputIssue>& issues) {
+  const std::string& label = t.label();
   for (const char* c : {"frequency_hz", "psd"}) {
     if (!t.has_column(c)) {
       issues.push_back(
@@ -56,14 +51,31 @@ void check_spectrum_file(const std::filesystem::path& file, std::vector<InputIss
   if (!any_positive) issues.push_back({label, "", "psd is zero everywhere"});
 }
 
-void read_spectrum_csv(const std::filesystem::path& file, std::vector<double>& f,
-                       std::vector<double>& psd) {
-  std::vector<InputIssue> issues;
-  check_spectrum_file(file, issues);
-  if (!issues.empty()) throw InputError(std::move(issues));
+/// Reads and checks a spectrum table once; returns the file read.
+SourceFile read_spectrum(const std::filesystem::path& file, std::vector<double>& f,
+                         std::vector<double>& psd) {
   const CsvTable t = CsvTable::read(file);
+  std::vector<InputIssue> issues;
+  check_spectrum_table(t, issues);
+  if (!issues.empty()) throw InputError(std::move(issues));
   f = t.column("frequency_hz");
   psd = t.column("psd");
+  return t.source();
+}
+
+}  // namespace
+
+void check_spectrum_file(const std::filesystem::path& file, std::vector<InputIssue>& issues) {
+  try {
+    check_spectrum_table(CsvTable::read(file), issues);
+  } catch (const InputError& e) {
+    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+  }
+}
+
+void read_spectrum_csv(const std::filesystem::path& file, std::vector<double>& f,
+                       std::vector<double>& psd) {
+  (void)read_spectrum(file, f, psd);
 }
 
 Wind wind_from_json(const json& w) {
@@ -101,6 +113,7 @@ EnvironmentSpec environment_spec_from_case(const json& doc, const std::filesyste
   if (type == "gridded") {
     spec.data = std::make_shared<const AirwakeDataSet>(
         read_airwake_file(resolve(base_dir, a.at("file").get<std::string>())));
+    add_source(spec.source_files, spec.data->source);
     spec.spot = a.value("spot", 1);
     spec.out_of_grid = a.value("out_of_grid", std::string("clamp")) == "error" ? OutOfGrid::kError
                                                                                : OutOfGrid::kClamp;
@@ -116,8 +129,9 @@ EnvironmentSpec environment_spec_from_case(const json& doc, const std::filesyste
   if (doc.contains("turbulence")) {
     spec.turbulence = doc["turbulence"];
     if (spec.turbulence.value("model", "none") == "tabulated_spectrum") {
-      read_spectrum_csv(resolve(base_dir, spec.turbulence.at("spectrum").get<std::string>()),
-                        spec.spectrum_frequency_hz, spec.spectrum_psd);
+      add_source(spec.source_files,
+                 read_spectrum(resolve(base_dir, spec.turbulence.at("spectrum").get<std::string>()),
+                               spec.spectrum_frequency_hz, spec.spectrum_psd));
     }
   }
   return spec;

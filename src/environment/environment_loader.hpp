@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/input_file.hpp"
 #include "environment/airwake_grid.hpp"
 #include "environment/ship_environment.hpp"
 
@@ -39,6 +40,8 @@ struct EnvironmentSpec {
   nlohmann::json turbulence = {{"model", "none"}};
   std::vector<double> spectrum_frequency_hz, spectrum_psd;  ///< tabulated_spectrum only.
   std::string file;                                         ///< The case file, for messages.
+  std::vector<SourceFile>
+      source_files;  ///< Data files read (airwake grid, spectrum), for provenance.
 
   /// The environment for one wind; throws InputError (with the case file and
   /// the JSON pointer) if the data cannot serve that wind or the disk.

@@ -1,7 +1,6 @@
 #include "operation/operation_loader.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 
 #include "core/csv_table.hpp"
@@ -45,15 +44,11 @@ ControlSettings Operation::controls_at(double t) const {
   return controls.at(t, 100.0 * profile.fraction(t));
 }
 
-void check_profile_file(const std::filesystem::path& file, std::vector<InputIssue>& issues) {
-  const std::string label = file.string();
-  CsvTable table;
-  try {
-    table = CsvTable::read(file);
-  } catch (const InputError& e) {
-    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
-    return;
-  }
+namespace {
+
+/// The checks of a profile table, appending issues.
+void check_profile_table(const CsvTable& table, std::vector<InputIssue>& issues) {
+  const std::string& label = table.label();
   for (const char* c : {"time_s", "rotor_speed_pct"}) {
     if (!table.has_column(c)) {
       issues.push_back({label, "", std::string("missing column \"") + c + "\" of a profile table"});
@@ -82,12 +77,26 @@ void check_profile_file(const std::filesystem::path& file, std::vector<InputIssu
   }
 }
 
-RotorSpeedProfile read_profile_csv(const std::filesystem::path& file) {
+/// The profile of a checked table; throws InputError with every issue.
+RotorSpeedProfile profile_from_table(const CsvTable& table) {
   std::vector<InputIssue> issues;
-  check_profile_file(file, issues);
+  check_profile_table(table, issues);
   if (!issues.empty()) throw InputError(std::move(issues));
-  const CsvTable table = CsvTable::read(file);
   return RotorSpeedProfile::tabulated(table.column("time_s"), table.column("rotor_speed_pct"));
+}
+
+}  // namespace
+
+void check_profile_file(const std::filesystem::path& file, std::vector<InputIssue>& issues) {
+  try {
+    check_profile_table(CsvTable::read(file), issues);
+  } catch (const InputError& e) {
+    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+  }
+}
+
+RotorSpeedProfile read_profile_csv(const std::filesystem::path& file) {
+  return profile_from_table(CsvTable::read(file));
 }
 
 Controls controls_from_json(const json& c) {
@@ -195,7 +204,9 @@ Operation operation_from_case(const json& doc, const std::filesystem::path& base
   if (o.contains("profile")) {
     std::filesystem::path p = o["profile"].get<std::string>();
     if (p.is_relative()) p = base_dir / p;
-    op.profile = read_profile_csv(p);
+    const CsvTable table = CsvTable::read(p);  // read once: the profile and its provenance
+    op.profile = profile_from_table(table);
+    op.source_files.push_back(table.source());
   } else {
     op.profile = analytic_profile(o["analytic"], op.type);
   }

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "operation/drivetrain.hpp"
 #include "operation/rotor_speed_profile.hpp"
 #include "operation/schedule.hpp"
@@ -60,6 +61,8 @@ struct Operation {
   double duration_s = 0.0;
   double initial_azimuth_rad = 0.0;  ///< ψ₀ of the master blade (blade 1).
   Controls controls;
+  /// The files the operation was read from (a tabulated profile), for provenance.
+  std::vector<SourceFile> source_files;
 
   /// Ω, Ω̇ and the master-blade azimuth ψ₀ + ∫Ω (unwrapped) at t.
   RotorSpeedSample rotor_speed(double t_s, double omega0_rad_per_s) const;

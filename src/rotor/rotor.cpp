@@ -137,13 +137,16 @@ Rotor rotor_from_json(const json& completed, const std::filesystem::path& base_d
   r.name = completed["name"].get<std::string>();
   r.hub = read_hub(completed["hub"]);
   r.blade = read_blade(completed["blade"], r.hub.radius_m, base_dir);
+  r.document = completed;
   return r;
 }
 
 Rotor load_rotor(const std::filesystem::path& file) {
   const schema::Context context = schema::context_for_file(file);
-  const json completed = schema::complete(read_json_file(file), rotor_schema(), context);
-  return rotor_from_json(completed, context.base_dir);
+  const JsonInput in = read_json_input(file);
+  Rotor r = rotor_from_json(schema::complete(in.value, rotor_schema(), context), context.base_dir);
+  r.source_files.push_back(in.source);
+  return r;
 }
 
 }  // namespace bladesail::rotor

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/input_file.hpp"
 #include "core/schema.hpp"
 
 namespace bladesail::rotor {
@@ -123,6 +124,10 @@ struct Rotor {
   std::string name;
   Hub hub;
   Blade blade;
+  /// Provenance: the completed document it was built from and the file read
+  /// (empty for a rotor built from a document in memory).
+  nlohmann::json document;
+  std::vector<SourceFile> source_files;
 };
 
 /// The schema of kind "rotor" (drives validation, defaults and docs).
