@@ -61,7 +61,8 @@ void check_file(const std::filesystem::path& file, const std::string& expected_k
 
 /// A valid case or SHOL file is also loaded, as `run` and `shol` would load
 /// it: the checks that need the rotor and the data (bounded work,
-/// analysis/work_limits.hpp; airwake coverage) then fail in `validate` too.
+/// analysis/work_limits.hpp; whether a case's airwake data cover its wind)
+/// then fail in `validate` too.
 void check_work(const std::filesystem::path& file, const std::string& kind,
                 std::vector<InputIssue>& issues) {
   try {

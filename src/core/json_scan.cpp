@@ -1,5 +1,6 @@
 #include "core/json_scan.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <map>
