@@ -237,6 +237,12 @@ Node make_airfoil_schema() {
                               .refers_to("airfoil_table"),
                           "no spoiler: a deployment fraction is ignored"),
           optional("leishman_beddoes", make_lb_schema(), json::object()),
+          optional_absent("max_mach",
+                          dimless("Highest Mach number the tables hold for (their test "
+                                  "conditions). A case whose advancing tip goes faster runs "
+                                  "with a warning.")
+                              .positive(),
+                          "the tables' Mach range is not checked"),
           optional_absent("sources",
                           map_of(string("Where the value came from."),
                                  "Provenance notes, keyed by JSON pointer."),
@@ -266,13 +272,15 @@ const schema::Node& airfoil_schema() {
 Airfoil airfoil_from_json(const json& j, const std::filesystem::path& base_dir,
                           const std::string& label) {
   (void)label;
-  const AirfoilTable clean =
-      AirfoilTable::read_csv((base_dir / j["table"].get<std::string>()).lexically_normal());
+  std::vector<SourceFile> source_files;
+  auto read_table = [&](const char* key) {
+    const CsvTable t = CsvTable::read((base_dir / j[key].get<std::string>()).lexically_normal());
+    source_files.push_back(t.source());
+    return table_from_csv(t);
+  };
+  const AirfoilTable clean = read_table("table");
   std::optional<AirfoilTable> spoiler;
-  if (j.contains("spoiler_table")) {
-    spoiler = AirfoilTable::read_csv(
-        (base_dir / j["spoiler_table"].get<std::string>()).lexically_normal());
-  }
+  if (j.contains("spoiler_table")) spoiler = read_table("spoiler_table");
   const json& l = j["leishman_beddoes"];
   LbConstants c;
   const bool fit_slope = !l.contains("cn_alpha_per_rad");
@@ -298,14 +306,20 @@ Airfoil airfoil_from_json(const json& j, const std::filesystem::path& base_dir,
   c.b2_inc = l["b2_incompressible"];
   c.mach_incompressible = l["mach_incompressible"];
   c.mach_compressible = l["mach_compressible"];
-  return Airfoil(j["name"].get<std::string>(), clean, spoiler, c, fit_slope, fit_zero);
+  Airfoil airfoil(j["name"].get<std::string>(), clean, spoiler, c, fit_slope, fit_zero);
+  airfoil.source_files = std::move(source_files);
+  airfoil.document = j;
+  if (j.contains("max_mach")) airfoil.max_mach = j["max_mach"].get<double>();
+  return airfoil;
 }
 
 Airfoil load_airfoil(const std::filesystem::path& file) {
-  const json doc = read_json_file(file);
+  const JsonInput in = read_json_input(file);
   const schema::Context context = schema::context_for_file(file);
-  const json completed = schema::complete(doc, airfoil_schema(), context);
-  return airfoil_from_json(completed, context.base_dir, file.string());
+  const json completed = schema::complete(in.value, airfoil_schema(), context);
+  Airfoil airfoil = airfoil_from_json(completed, context.base_dir, file.string());
+  airfoil.source_files.insert(airfoil.source_files.begin(), in.source);
+  return airfoil;
 }
 
 }  // namespace bladesail::aero

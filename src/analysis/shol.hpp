@@ -166,6 +166,8 @@ struct SholProblem {
   SholSearch search;
   SholCriteria criteria;
   FailurePolicy failure_policy = FailurePolicy::kFail;
+  Provenance provenance;              ///< Files read and completed documents.
+  std::vector<std::string> warnings;  ///< Checks that passed with a caveat (work_limits.hpp).
 
   /// The case of one transient (wind, initial azimuth, seed). Throws
   /// InputError if the airwake data cannot serve that wind.
@@ -174,7 +176,9 @@ struct SholProblem {
   CaseMeasures evaluate(const SholCase& sc) const;
 };
 
-/// Reads and validates a SHOL file and the files it refers to; throws InputError.
+/// Reads and validates a SHOL file and the files it refers to, and refuses
+/// unbounded or meaningless sweeps (check_sweep) and transients
+/// (work_limits.hpp); throws InputError.
 SholProblem load_shol(const std::filesystem::path& file);
 
 /// One failed transient and why it failed.
@@ -186,8 +190,16 @@ struct SholFailure {
 /// Every failed transient, in the order run.
 std::vector<SholFailure> failures_of(const SholResult& result);
 
+/// Refuses a sweep whose settings make it meaningless or unbounded: a
+/// direction given twice, a speed grid finer than the bisection tolerance,
+/// more than kMaxSholGridSpeeds grid speeds or an estimate of more than
+/// kMaxSholTransients transients. InputError with `file` and the pointer.
+void check_sweep(const SholSearch& search, const std::string& file);
+inline constexpr int kMaxSholGridSpeeds = 1000;
+inline constexpr double kMaxSholTransients = 1e6;
+
 /// The shol.json document (settings, failure policy, envelope, every point
-/// and run, the failed transients with their reasons).
+/// and run, the failed transients with their reasons, the provenance).
 nlohmann::json shol_json(const SholProblem& problem, const SholResult& result);
 /// shol.csv: one row per direction (the envelope).
 void write_shol_csv(const SholResult& result, const std::filesystem::path& file);

@@ -30,10 +30,13 @@ void add_run_command(CLI::App& app, const Streams& io, Action& action) {
       analysis::LoadedCase lc = analysis::load_case(o->file);
       lc.solver.threads = o->threads;
       prepare_output_dir(o->out, "--out");
+      for (const std::string& w : lc.warnings) io.err << "bladesail run: warning: " << w << "\n";
       const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
       nlohmann::json metrics = r.metrics_json();
       metrics["case"] = lc.c.name;
       metrics["rotor"] = lc.rotor.name;
+      metrics["warnings"] = lc.warnings;
+      metrics["provenance"] = analysis::provenance_json(lc.provenance);
       const std::filesystem::path history = std::filesystem::path(o->out) / "history.csv";
       // history.csv first: metrics.json, written last, says what the folder holds.
       if (r.ok) r.history.write_csv(history);

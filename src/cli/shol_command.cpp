@@ -146,6 +146,7 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
     action = [&io, o] {
       analysis::SholProblem p = analysis::load_shol(o->file);
       p.search.threads = o->threads;
+      for (const std::string& w : p.warnings) io.err << "bladesail shol: warning: " << w << "\n";
       // Every input, and the output folder, checked before any computation.
       std::vector<analysis::PlotOverlay> overlays;
       for (const std::string& c : o->compare) overlays.push_back(analysis::read_plot_overlay(c));

@@ -1,7 +1,6 @@
 #include "environment/environment_loader.hpp"
 
 #include <cmath>
-#include <fstream>
 
 #include "core/csv_table.hpp"
 #include "core/units.hpp"
@@ -61,6 +60,14 @@ void spectrum_from_table(const CsvTable& t, std::vector<double>& f, std::vector<
   psd = t.column("psd");
 }
 
+/// Reads and checks a spectrum table once; returns the file read.
+SourceFile read_spectrum(const std::filesystem::path& file, std::vector<double>& f,
+                         std::vector<double>& psd) {
+  const CsvTable t = CsvTable::read(file);
+  spectrum_from_table(t, f, psd);
+  return t.source();
+}
+
 }  // namespace
 
 void check_spectrum_file(const std::filesystem::path& file, std::vector<InputIssue>& issues) {
@@ -73,7 +80,7 @@ void check_spectrum_file(const std::filesystem::path& file, std::vector<InputIss
 
 void read_spectrum_csv(const std::filesystem::path& file, std::vector<double>& f,
                        std::vector<double>& psd) {
-  spectrum_from_table(CsvTable::read(file), f, psd);
+  (void)read_spectrum(file, f, psd);
 }
 
 void parse_spectrum_csv(const std::string& text, const std::string& label, std::vector<double>& f,
@@ -116,6 +123,7 @@ EnvironmentSpec environment_spec_from_case(const json& doc, const std::filesyste
   if (type == "gridded") {
     spec.data = std::make_shared<const AirwakeDataSet>(
         read_airwake_file(resolve(base_dir, a.at("file").get<std::string>())));
+    add_source(spec.source_files, spec.data->source);
     spec.spot = a.value("spot", 1);
     spec.out_of_grid = a.value("out_of_grid", std::string("clamp")) == "error" ? OutOfGrid::kError
                                                                                : OutOfGrid::kClamp;
@@ -131,8 +139,9 @@ EnvironmentSpec environment_spec_from_case(const json& doc, const std::filesyste
   if (doc.contains("turbulence")) {
     spec.turbulence = doc["turbulence"];
     if (spec.turbulence.value("model", "none") == "tabulated_spectrum") {
-      read_spectrum_csv(resolve(base_dir, spec.turbulence.at("spectrum").get<std::string>()),
-                        spec.spectrum_frequency_hz, spec.spectrum_psd);
+      add_source(spec.source_files,
+                 read_spectrum(resolve(base_dir, spec.turbulence.at("spectrum").get<std::string>()),
+                               spec.spectrum_frequency_hz, spec.spectrum_psd));
     }
   }
   return spec;

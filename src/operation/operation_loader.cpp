@@ -1,7 +1,6 @@
 #include "operation/operation_loader.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 
 #include "core/csv_table.hpp"
@@ -220,7 +219,9 @@ Operation operation_from_case(const json& doc, const std::filesystem::path& base
   if (o.contains("profile")) {
     std::filesystem::path p = o["profile"].get<std::string>();
     if (p.is_relative()) p = base_dir / p;
-    op.profile = read_profile_csv(p);
+    const CsvTable table = CsvTable::read(p);  // read once: the profile and its provenance
+    op.profile = profile_from_table(table);
+    op.source_files.push_back(table.source());
   } else {
     op.profile = analytic_profile(o["analytic"], op.type);
   }
