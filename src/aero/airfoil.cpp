@@ -276,7 +276,7 @@ Airfoil airfoil_from_json(const json& j, const std::filesystem::path& base_dir,
   auto read_table = [&](const char* key) {
     const CsvTable t = CsvTable::read((base_dir / j[key].get<std::string>()).lexically_normal());
     source_files.push_back(t.source());
-    return table_from_csv(t);
+    return from_table(t);
   };
   const AirfoilTable clean = read_table("table");
   std::optional<AirfoilTable> spoiler;
