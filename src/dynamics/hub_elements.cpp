@@ -152,8 +152,7 @@ BladeSample HubElements::sample(const Eigen::VectorXd& q, const Eigen::VectorXd&
   BladeSample out;
   out.tip_flap_pct_R = model.tip_flap_pct_radius(q);
   // tip_flap is affine in q (precone adds a constant): its rate is the linear part at v.
-  out.tip_flap_rate_pct_R_per_s =
-      model.tip_flap_pct_radius(v) - model.tip_flap_pct_radius(Eigen::VectorXd::Zero(v.size()));
+  out.tip_flap_rate_pct_R_per_s = 100.0 * model.displacement_at(v, radius).w_m / radius;
   const structure::SectionDisplacement tip = model.displacement_at(q, radius);
   out.tip_lag_pct_R = 100.0 * tip.v_m / radius;
   out.tip_twist_deg = tip.phi_rad * units::kRadToDeg;

@@ -15,16 +15,27 @@ using bladesail::analysis::AeroModel;
 using bladesail::analysis::SolutionSpace;
 using bladesail::dynamics::Scheme;
 
-void blade_transient(benchmark::State& state, SolutionSpace space, Scheme scheme, int modes,
-                     double step_deg, AeroModel aero = AeroModel::kQuasiSteady) {
+/// The solver of a benchmark: the case file's (the defaults) or an override.
+struct Config {
+  bool defaults = true;
+  SolutionSpace space = SolutionSpace::kModal;
+  Scheme scheme = Scheme::kNewmark;
+  int modes = 8;
+  double step_deg = 5.0;
+};
+
+void blade_transient(benchmark::State& state, Config config,
+                     AeroModel aero = AeroModel::kQuasiSteady) {
   bladesail::analysis::LoadedCase lc = bladesail::analysis::load_case(
       std::filesystem::path(BLADESAIL_SOURCE_DIR) / "studies/examples/h46_engage_linear.json");
   lc.rotor.hub.blades = 1;
   lc.c.aero = aero;
-  lc.solver.space = space;
-  lc.solver.driver.scheme = scheme;
-  lc.solver.modes = modes;
-  lc.solver.driver.azimuth_step_rad = bladesail::units::deg(step_deg);
+  if (!config.defaults) {
+    lc.solver.space = config.space;
+    lc.solver.driver.scheme = config.scheme;
+    lc.solver.modes = config.modes;
+    lc.solver.driver.azimuth_step_rad = bladesail::units::deg(config.step_deg);
+  }
   long steps = 0;
   for (auto _ : state) {
     const auto r = bladesail::analysis::simulate(lc.rotor, lc.c, lc.solver);
@@ -38,21 +49,17 @@ void blade_transient(benchmark::State& state, SolutionSpace space, Scheme scheme
                          benchmark::Counter::kIsRate);
 }
 
-BENCHMARK_CAPTURE(blade_transient, modal_rk4_8modes_10deg, SolutionSpace::kModal, Scheme::kRk4, 8,
-                  10.0)
+BENCHMARK_CAPTURE(blade_transient, default, Config{})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(blade_transient, default_leishman_beddoes, Config{}, AeroModel::kLeishmanBeddoes)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(blade_transient, modal_rk4_8modes_10deg,
+                  Config{false, SolutionSpace::kModal, Scheme::kRk4, 8, 10.0})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(blade_transient, modal_swapping_newmark_16modes_5deg,
-                  SolutionSpace::kModalSwapping, Scheme::kNewmark, 16, 5.0)
+                  Config{false, SolutionSpace::kModalSwapping, Scheme::kNewmark, 16, 5.0})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(blade_transient, leishman_beddoes_modal_rk4_8modes_10deg, SolutionSpace::kModal,
-                  Scheme::kRk4, 8, 10.0, AeroModel::kLeishmanBeddoes)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(blade_transient, leishman_beddoes_modal_swapping_newmark_16modes_5deg,
-                  SolutionSpace::kModalSwapping, Scheme::kNewmark, 16, 5.0,
-                  AeroModel::kLeishmanBeddoes)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(blade_transient, full_newmark_5deg, SolutionSpace::kFull, Scheme::kNewmark, 16,
-                  5.0)
+BENCHMARK_CAPTURE(blade_transient, full_newmark_5deg,
+                  Config{false, SolutionSpace::kFull, Scheme::kNewmark, 16, 5.0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
 
