@@ -168,10 +168,19 @@ BladeSample HubElements::sample(const Eigen::VectorXd& q, const Eigen::VectorXd&
 BladeSample HubElements::sample(double t, const Eigen::VectorXd& q,
                                 const Eigen::VectorXd& v) const {
   BladeSample out = sample(q, v);
+  Eigen::VectorXd f(q.size());
+  hinge_root_moments(t, q, v, f, out);
+  return out;
+}
+
+void HubElements::hinge_root_moments(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                     Eigen::VectorXd& f, BladeSample& out) const {
   const structure::RootDofs& root = case_.model.root_dofs();
-  if (!root.flap_hinge && !root.lag_hinge) return out;
+  if (!root.flap_hinge && !root.lag_hinge) return;
   const Instant at = hinge_instant_at(case_, t);
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(q.size());
+  for (const auto& dof : {root.flap_hinge, root.lag_hinge}) {
+    if (dof) f[*dof] = 0.0;
+  }
   add_moments(at, q, v, f);
   const rotor::Hub& hub = case_.rotor.hub;
   // The moment the blade's root carries is minus the one the hinge exerts on it.
@@ -183,7 +192,6 @@ BladeSample HubElements::sample(double t, const Eigen::VectorXd& q,
     const int z = *root.lag_hinge;
     out.root_lag_moment_N_m = -(f[z] - hub.lag_spring_N_m_per_rad * q[z]);
   }
-  return out;
 }
 
 }  // namespace bladesail::dynamics

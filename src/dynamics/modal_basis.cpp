@@ -169,13 +169,10 @@ ModalSpace project(const structure::BladeModel& model, structure::ModeSet set,
   const structure::RootDofs& root = model.root_dofs();
   if (root.flap_hinge) s.flap_hinge_row = phi.row(*root.flap_hinge).transpose();
   if (root.lag_hinge) s.lag_hinge_row = phi.row(*root.lag_hinge).transpose();
-  s.tip_flap_row.resize(m);
-  s.tip_lag_row.resize(m);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    const structure::SectionDisplacement tip = model.displacement_at(phi.col(k), model.radius_m());
-    s.tip_flap_row[k] = tip.w_m;
-    s.tip_lag_row[k] = tip.v_m;
-  }
+  s.sample_rows.resize(6, m);
+  for (Eigen::Index k = 0; k < m; ++k) s.sample_rows.col(k) = sample_values(model, phi.col(k));
+  s.tip_flap_row = s.sample_rows.row(0).transpose();
+  s.tip_lag_row = s.sample_rows.row(1).transpose();
   s.modes = std::move(set);
   return s;
 }
@@ -225,13 +222,24 @@ structure::ModeSet with_hinge_correction(const structure::BladeModel& model, dou
 
 }  // namespace
 
+Eigen::Matrix<double, 6, 1> sample_values(const structure::BladeModel& model,
+                                          const Eigen::VectorXd& q) {
+  const structure::SectionDisplacement tip = model.displacement_at(q, model.radius_m());
+  const structure::SectionMoments root = model.root_moments(q);
+  Eigen::Matrix<double, 6, 1> out;
+  out << tip.w_m, tip.v_m, tip.phi_rad, root.flap_N_m, root.lag_N_m, root.torsion_N_m;
+  return out;
+}
+
 ModalBasis build_modal_basis(const structure::BladeModel& model, double omega_ref, int modes,
                              bool with_cantilevered, std::vector<AeroStation> stations) {
   ModalBasis b;
+  b.tip_flap_at_rest_m = model.tip_flap_m(Eigen::VectorXd::Zero(model.size()));
   b.reference_omega_rad_per_s = omega_ref;
   b.stations = std::move(stations);
   b.rigid_flap = rigid_flap_rotation(model);
   if (b.rigid_flap.size() > 0) {
+    b.rigid_sample = sample_values(model, b.rigid_flap);
     b.rigid_station.resize(5 * static_cast<Eigen::Index>(b.stations.size()));
     for (std::size_t i = 0; i < b.stations.size(); ++i) {
       b.rigid_station.segment<5>(5 * static_cast<Eigen::Index>(i)) =

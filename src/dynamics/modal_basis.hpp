@@ -52,6 +52,9 @@ struct ModalSpace {
   Eigen::VectorXd flap_hinge_row, lag_hinge_row;
   /// Tip flap and lag displacement per unit p (the accuracy measure's rows).
   Eigen::VectorXd tip_flap_row, tip_lag_row;
+  /// The observed quantities per unit p (sample_values): the tip's w, v, φ
+  /// and the root element's flap, lag and torsion moments.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> sample_rows;
 
   /// The same projections on the rigid flap rotation u instead of Φ (the
   /// cantilevered set): the moment the clamp exerts on the blade is the
@@ -77,6 +80,9 @@ struct ModalBasis {
   Eigen::VectorXd rigid_flap;  ///< u; empty without a flap hinge.
   /// (w, w', v, v', φ) of u at each aerodynamic station (5 per station).
   Eigen::VectorXd rigid_station;
+  /// sample_values of u (6), and the tip's flap position at q = 0 (precone).
+  Eigen::Matrix<double, 6, 1> rigid_sample = Eigen::Matrix<double, 6, 1>::Zero();
+  double tip_flap_at_rest_m = 0.0;
   std::vector<AeroStation> stations;  ///< The aerodynamic quadrature.
   double reference_omega_rad_per_s = 0.0;
 };
@@ -86,6 +92,11 @@ struct ModalBasis {
 /// unit hinge angle. Empty without that hinge.
 Eigen::VectorXd rigid_flap_rotation(const structure::BladeModel& model);
 Eigen::VectorXd rigid_lag_rotation(const structure::BladeModel& model);
+
+/// The tip's (w, v, φ) and the root element's (flap, lag, torsion) moments
+/// of a displacement: linear in q (the precone's constant tip offset apart).
+Eigen::Matrix<double, 6, 1> sample_values(const structure::BladeModel& model,
+                                          const Eigen::VectorXd& q);
 
 /// Throws ComputationError if the modes cannot be computed.
 /// `stations`: the aerodynamic quadrature the modal loads are projected from

@@ -322,9 +322,26 @@ double ModalBladeSystem::displacement_error(const Eigen::VectorXd& dp) const {
 }
 
 BladeSample ModalBladeSystem::sample(const MotionState& s) const {
-  Eigen::VectorXd q, v;
-  physical(s, q, v);
-  BladeSample out = hub_.sample(s.t, q, v);
+  // HubElements::sample of the physical state, from the projected rows (no
+  // full-space product per step).
+  const ModalSpace& sp = space();
+  Eigen::Matrix<double, 6, 1> x = sp.sample_rows * s.q;
+  if (clamped_) x += offset() * basis_.rigid_sample;
+  const double rate = sp.sample_rows.row(0).dot(s.v);  // u has no rate: the clamp holds it.
+  const double radius = case_.model.radius_m();
+  BladeSample out;
+  out.tip_flap_pct_R = 100.0 * (x[0] + basis_.tip_flap_at_rest_m) / radius;
+  out.tip_flap_rate_pct_R_per_s = 100.0 * rate / radius;
+  out.tip_lag_pct_R = 100.0 * x[1] / radius;
+  out.tip_twist_deg = x[2] * units::kRadToDeg;
+  out.root_flap_moment_N_m = x[3];
+  out.root_lag_moment_N_m = x[4];
+  out.root_torsion_moment_N_m = x[5];
+  load_hinge_entries(s.q, s.v);
+  const structure::RootDofs& root = case_.model.root_dofs();
+  if (root.flap_hinge) out.flap_hinge_deg = q_[*root.flap_hinge] * units::kRadToDeg;
+  if (root.lag_hinge) out.lag_hinge_deg = q_[*root.lag_hinge] * units::kRadToDeg;
+  hub_.hinge_root_moments(s.t, q_, v_, f_, out);
   if (clamped_) out.root_flap_moment_N_m = -reaction(s.t, s.q, s.v);  // The clamp's moment.
   return out;
 }

@@ -206,41 +206,43 @@ TEST(InitialState, RootFlapMomentAtRestAgreesInEverySpace) {
   EXPECT_NEAR(std::abs(reference), weight_moment, 0.005 * weight_moment);
 }
 
-TEST(InitialState, PeriodicStartsAtLowRotorSpeedSettle) {
-  // Constant 2, 5, 10 and 20 %NR in a 30 kt linear airwake: the response
-  // repeats (tip and flap hinge to 0.01 %R and deg, lag hinge to 0.1 deg,
-  // after 1 to 4 revolutions) within the default 40 revolutions, in the
-  // default modal space with both schemes and in full space with Newmark
-  // (docs/validation/transient.md lists the revolutions taken).
-  struct Run {
-    double pct;
-    const char* space;
-    const char* scheme;
-  };
-  std::vector<Run> runs;
-  for (const double pct : {2.0, 5.0, 10.0, 20.0}) {
-    for (const Run run :
-         {Run{pct, "modal", "newmark"}, Run{pct, "modal", "rk4"}, Run{pct, "full", "newmark"}}) {
-      runs.push_back(run);
-    }
-  }
-  runs.push_back({10, "modal_swapping", "newmark"});
-  for (const Run& run : runs) {
+// Constant 2, 5, 10 and 20 %NR in a 30 kt linear airwake: the response
+// repeats (tip and flap hinge to 0.01 %R and deg, lag hinge to 0.1 deg,
+// after 1 to 4 revolutions) within the default 40 revolutions, in the
+// default modal space with both schemes and in full space with Newmark
+// (docs/validation/transient.md lists the revolutions taken). One test per
+// space and scheme, so that ctest runs them side by side.
+void expect_periodic_starts_settle(const char* space, const char* scheme,
+                                   std::vector<double> speeds_pct) {
+  for (const double pct : speeds_pct) {
     json doc = read_json_file(kExamples / "h46_engage_linear.json");
-    doc["operation"] = {{"type", "constant"}, {"rotor_speed_pct", run.pct}, {"revolutions", 0.5}};
+    doc["operation"] = {{"type", "constant"}, {"rotor_speed_pct", pct}, {"revolutions", 0.5}};
     doc["wind"] = {{"speed_kt", 30}, {"direction_deg", 300}};
-    doc["solver"] = {{"space", run.space}, {"scheme", run.scheme}};
+    doc["solver"] = {{"space", space}, {"scheme", scheme}};
     analysis::LoadedCase lc = loaded_from(doc);
     const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
-    EXPECT_TRUE(r.ok) << run.pct << " %NR " << run.space << " " << run.scheme << ": " << r.failure;
+    EXPECT_TRUE(r.ok) << pct << " %NR " << space << " " << scheme << ": " << r.failure;
     // metrics.json reports how the start was found.
     const json start = r.metrics_json()["start"];
-    std::printf("%.0f %%NR %s %s: %d revolutions, period %d\n", run.pct, run.space, run.scheme,
+    std::printf("%.0f %%NR %s %s: %d revolutions, period %d\n", pct, space, scheme,
                 start["revolutions"].get<int>(), start["period_revolutions"].get<int>());
     EXPECT_GE(start["revolutions"].get<int>(), 2);
     EXPECT_LE(start["revolutions"].get<int>(), 40);
     EXPECT_GE(start["period_revolutions"].get<int>(), 1);
   }
+}
+
+TEST(InitialState, PeriodicStartsAtLowRotorSpeedSettleInModalSpaceWithNewmark) {
+  expect_periodic_starts_settle("modal", "newmark", {2.0, 5.0, 10.0, 20.0});
+  expect_periodic_starts_settle("modal_swapping", "newmark", {10.0});
+}
+
+TEST(InitialState, PeriodicStartsAtLowRotorSpeedSettleInModalSpaceWithRk4) {
+  expect_periodic_starts_settle("modal", "rk4", {2.0, 5.0, 10.0, 20.0});
+}
+
+TEST(InitialState, PeriodicStartsAtLowRotorSpeedSettleInFullSpace) {
+  expect_periodic_starts_settle("full", "newmark", {2.0, 5.0, 10.0, 20.0});
 }
 
 TEST(InitialState, RungeKuttaInFullSpaceIsRefusedUpFront) {
