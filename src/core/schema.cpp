@@ -1,9 +1,11 @@
 #include "core/schema.hpp"
+#include "core/schema_lookup.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 namespace bladesail::schema {
 
@@ -442,6 +444,94 @@ json complete(const json& value, const Node& node, const Context& context) {
   if (!issues.empty()) throw InputError(std::move(issues));
   return with_defaults(value, node);
 }
+
+// ---------------------------------------------------------------- lookup
+
+namespace {
+
+/// The unescaped tokens of a JSON pointer, or nullopt if it is malformed.
+std::optional<std::vector<std::string>> pointer_tokens(const std::string& pointer) {
+  std::vector<std::string> tokens;
+  if (pointer.empty()) return tokens;
+  if (pointer[0] != '/') return std::nullopt;
+  std::string token;
+  for (std::size_t i = 1; i <= pointer.size(); ++i) {
+    if (i == pointer.size() || pointer[i] == '/') {
+      tokens.push_back(token);
+      token.clear();
+    } else if (pointer[i] == '~') {
+      if (i + 1 >= pointer.size() || (pointer[i + 1] != '0' && pointer[i + 1] != '1')) {
+        return std::nullopt;
+      }
+      token += pointer[++i] == '0' ? '~' : '/';
+    } else {
+      token += pointer[i];
+    }
+  }
+  return tokens;
+}
+
+/// The field named `name` among `fields`, or nullptr.
+const Node* field_node(const std::vector<Field>& fields, const std::string& name) {
+  for (const auto& f : fields) {
+    if (f.name == name) return &f.node;
+  }
+  return nullptr;
+}
+
+/// One step down: the node and value of member/item `token`, or nullptrs.
+std::pair<const Node*, const json*> step(const Node& node, const json& value,
+                                         const std::string& token) {
+  switch (node.type) {
+    case Type::kObject:
+    case Type::kVariant: {
+      if (!value.is_object() || !value.contains(token)) return {nullptr, nullptr};
+      const Node* child_node = nullptr;
+      if (node.type == Type::kObject) {
+        child_node = field_node(node.fields, token);
+      } else {
+        const auto tag = value.find(node.tag_key);
+        for (const auto& [name, alt] : node.alternatives) {
+          if (tag != value.end() && *tag == name) child_node = field_node(alt.fields, token);
+        }
+      }
+      return {child_node, child_node ? &value[token] : nullptr};
+    }
+    case Type::kMap:
+      if (!value.is_object() || !value.contains(token)) return {nullptr, nullptr};
+      return {node.items.get(), &value[token]};
+    case Type::kArray: {
+      const bool digits =
+          !token.empty() && token.size() <= 9 &&
+          std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+          (token.size() == 1 || token[0] != '0');
+      if (!value.is_array() || !digits) return {nullptr, nullptr};
+      const std::size_t index = std::stoul(token);
+      if (index >= value.size()) return {nullptr, nullptr};
+      return {node.items.get(), &value[index]};
+    }
+    default:
+      return {nullptr, nullptr};
+  }
+}
+
+}  // namespace
+
+const Node* node_at(const Node& root, const json& document, const std::string& pointer) {
+  const auto tokens = pointer_tokens(pointer);
+  if (!tokens) return nullptr;
+  const Node* node = &root;
+  const json* value = &document;
+  for (const auto& token : *tokens) {
+    std::tie(node, value) = step(*node, *value, token);
+    if (node == nullptr) return nullptr;
+  }
+  return node;
+}
+
+bool accepts_number(const Node& node, double x) { return std::isfinite(x) && in_range(node, x); }
+
+std::string range_description(const Node& node) { return range_phrase(node); }
 
 // ---------------------------------------------------------------- units
 

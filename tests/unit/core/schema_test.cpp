@@ -1,6 +1,9 @@
 // The schema language: type rules, ranges, unknown keys with suggestions,
 // defaults, variants and checks, each against a hand-written expectation.
 #include "core/schema.hpp"
+#include "core/schema_lookup.hpp"
+
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -161,6 +164,43 @@ TEST(Schema, UnitSuffixesMapToUnits) {
   EXPECT_EQ(unit_of_key("wind_speed_kt"), "kt");
   EXPECT_EQ(unit_of_key("retract_above_pct"), "%");
   EXPECT_FALSE(unit_of_key("gust_factor").has_value());
+}
+
+TEST(Schema, NodeAtFollowsObjectsArraysAndTheSelectedVariant) {
+  const Node root = example();
+  const json doc = {{"radius_m", 7.6},
+                    {"stations", {{{"r_over_R", 0.0}}, {{"r_over_R", 1.0}}}},
+                    {"airwake", {{"type", "linear"}, {"gust_factor", 0.3}}}};
+  const Node* radius = node_at(root, doc, "/radius_m");
+  ASSERT_NE(radius, nullptr);
+  EXPECT_EQ(radius->doc, "Radius.");
+  const Node* r = node_at(root, doc, "/stations/1/r_over_R");
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(r->doc, "r.");
+  EXPECT_TRUE(accepts_number(*r, 1.0));
+  EXPECT_FALSE(accepts_number(*r, 1.5));
+  EXPECT_EQ(range_description(*r), "a number in [0, 1]");
+  const Node* gust = node_at(root, doc, "/airwake/gust_factor");
+  ASSERT_NE(gust, nullptr);
+  EXPECT_EQ(gust->doc, "k.");
+  EXPECT_EQ(node_at(root, doc, "")->doc, "Root.");
+  EXPECT_FALSE(accepts_number(*radius, 0.0));  // Positive: 0 excluded.
+  EXPECT_FALSE(accepts_number(*radius, std::nan("")));
+}
+
+TEST(Schema, NodeAtIsNullWhenThePointerLeavesTheDocumentOrTheSchema) {
+  const Node root = example();
+  const json doc = {{"radius_m", 7.6},
+                    {"stations", {{{"r_over_R", 0.0}}, {{"r_over_R", 1.0}}}},
+                    {"airwake", {{"type", "horizontal"}}}};
+  EXPECT_EQ(node_at(root, doc, "/stations/2/r_over_R"), nullptr);   // No third station.
+  EXPECT_EQ(node_at(root, doc, "/stations/01/r_over_R"), nullptr);  // Leading zero.
+  EXPECT_EQ(node_at(root, doc, "/airwake/gust_factor"), nullptr);   // Not in "horizontal".
+  EXPECT_EQ(node_at(root, doc, "/airwake/type"), nullptr);          // The tag has no node.
+  EXPECT_EQ(node_at(root, doc, "/blades"), nullptr);                // Not in the document.
+  EXPECT_EQ(node_at(root, doc, "/radius_m/x"), nullptr);            // Below a leaf.
+  EXPECT_EQ(node_at(root, doc, "radius_m"), nullptr);               // Malformed.
+  EXPECT_EQ(node_at(root, doc, "/radius~2m"), nullptr);             // Bad escape.
 }
 
 }  // namespace
