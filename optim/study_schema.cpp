@@ -1,5 +1,14 @@
 #include "optim/study_schema.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "dynamics/solver_schema.hpp"
+#include "environment/environment_schema.hpp"
+#include "operation/operation_schema.hpp"
+#include "optim/case_metrics.hpp"
+
 namespace bladesail::optim {
 
 namespace {
@@ -7,18 +16,44 @@ namespace {
 using nlohmann::json;
 using namespace schema;
 
+// ------------------------------------------------------------ design variables
+
+Node target_schema() {
+  return object(
+      "One value a design variable sets: the number at `pointer` of the base document becomes "
+      "factor × the variable.",
+      {
+          required("document", choice("Which base document holds the value.", {"rotor", "case"})),
+          required("pointer", string("JSON pointer (RFC 6901) of a number in the document as "
+                                     "completed with its defaults, e.g. "
+                                     "\"/hub/stops/droop/angle_deg\".")),
+          optional("factor",
+                   number("Multiplier: the target is set to factor × the variable (links values "
+                          "that move together, e.g. both ends of a band).")
+                       .dimensionless(),
+                   1.0),
+      });
+}
+
 Node design_variable_schema() {
-  Node n =
-      object("One design variable: a value of a case or rotor file the driver may change.",
-             {
-                 required("name", string("Name used in reports.")),
-                 required("target", string("JSON pointer of the value in the case file, "
-                                           "e.g. \"/controls/collective_deg\".")),
-                 required("lower", number("Lower bound (in the target's unit).").dimensionless()),
-                 required("upper", number("Upper bound (in the target's unit).").dimensionless()),
-                 optional_absent("initial", number("Starting value.").dimensionless(),
-                                 "the midpoint of the bounds"),
-             });
+  Node n = object(
+      "One design variable: a number the driver changes, written into one or more targets.",
+      {
+          required("name", string("Name used in constraints, reports and outputs.")),
+          required("targets",
+                   array(target_schema(), "Values the variable sets.").at_least_items(1)),
+          required("lower", number("Lower bound, in the targets' unit (divided by their factor).")
+                                .dimensionless()),
+          required("upper", number("Upper bound, in the targets' unit.").dimensionless()),
+          optional_absent("initial",
+                          number("Starting value (the baseline design).").dimensionless(),
+                          "the midpoint of the bounds"),
+          optional_absent("scale",
+                          number("Scale the driver sees: it works on (x − lower) / scale.")
+                              .positive()
+                              .dimensionless(),
+                          "upper − lower (the box maps to [0, 1])"),
+      });
   n.check(Check{"lower < upper and initial within the bounds",
                 [](const json& v, const std::string& ptr, const Report& report) {
                   const double lo = v["lower"].get<double>(), hi = v["upper"].get<double>();
@@ -28,35 +63,525 @@ Node design_variable_schema() {
                                                    v["upper"].dump());
                   } else if (v.contains("initial") &&
                              (v["initial"].get<double>() < lo || v["initial"].get<double>() > hi)) {
-                    report.add(ptr + "/initial",
-                               "expected a value in [lower, upper], got " + v["initial"].dump());
+                    report.add(ptr + "/initial", "expected a value in [lower, upper] = [" +
+                                                     v["lower"].dump() + ", " + v["upper"].dump() +
+                                                     "], got " + v["initial"].dump());
+                  }
+                }});
+  n.check(Check{"factors are not zero",
+                [](const json& v, const std::string& ptr, const Report& report) {
+                  for (std::size_t i = 0; i < v["targets"].size(); ++i) {
+                    if (v["targets"][i].value("factor", 1.0) == 0.0) {
+                      report.add(ptr + "/targets/" + std::to_string(i) + "/factor",
+                                 "expected a non-zero factor (a zero factor sets a constant)");
+                    }
                   }
                 }});
   return n;
 }
 
-Node make_study_schema() {
+Node linear_constraint_schema() {
   return object(
-      "A design study: design variables, the cases they are judged on, the objective and the "
-      "driver.",
+      "An ordering of two design variables, x[a] + gap ≤ x[b] (e.g. schedule knots that must "
+      "increase). Drivers that take constraints receive it as such; the others see the "
+      "design point as infeasible.",
+      {
+          required("less_equal",
+                   array(string("Name of a design variable."), "[a, b]: the two variables.")
+                       .items_between(2, 2)),
+          optional("gap",
+                   number("Smallest allowed x[b] − x[a], in the variables' unit.").dimensionless(),
+                   0.0),
+      });
+}
+
+// ------------------------------------------------------------ cases
+
+/// Checks that the numbers of an array are distinct (ids are built from them).
+Check distinct_numbers() {
+  return Check{"values are distinct",
+               [](const json& v, const std::string& ptr, const Report& report) {
+                 for (std::size_t i = 1; i < v.size(); ++i) {
+                   for (std::size_t j = 0; j < i; ++j) {
+                     if (v[i].get<double>() == v[j].get<double>()) {
+                       report.add(ptr + "/" + std::to_string(i),
+                                  "expected a value not already listed (item " + std::to_string(j) +
+                                      "), got " + v[i].dump());
+                     }
+                   }
+                 }
+               }};
+}
+
+/// Checks that the "name" members of an array's objects are distinct.
+Check distinct_names(const std::string& what) {
+  return Check{what + " names are distinct",
+               [what](const json& v, const std::string& ptr, const Report& report) {
+                 std::set<std::string> seen;
+                 for (std::size_t i = 0; i < v.size(); ++i) {
+                   const std::string name = v[i]["name"].get<std::string>();
+                   if (!seen.insert(name).second) {
+                     report.add(ptr + "/" + std::to_string(i) + "/name",
+                                "another " + what + " is already named \"" + name + "\"");
+                   }
+                 }
+               }};
+}
+
+Node spot_schema() {
+  return object(
+      "A landing spot: where the rotor sits on the deck (the case's ship block) and, for "
+      "gridded airwakes, which spot of the data is used.",
+      {
+          required("name", string("Name used in case ids and reports.")),
+          optional_absent("landing_spot_x_m", number("Hub position on the deck, forward."),
+                          "the base case's ship/landing_spot_x_m"),
+          optional_absent("landing_spot_y_m", number("Hub position on the deck, to port."),
+                          "the base case's ship/landing_spot_y_m"),
+          optional_absent("hub_height_m", number("Rotor hub height above the deck.").positive(),
+                          "the base case's ship/hub_height_m"),
+          optional_absent("data_spot",
+                          integer("Spot of a gridded airwake's data (airwake/spot); analytic "
+                                  "airwakes have no per-spot data and ignore it.")
+                              .at_least(1)
+                              .dimensionless(),
+                          "the gridded airwake's own spot"),
+      });
+}
+
+Node matrix_schema() {
+  auto list = [](Node item, const std::string& doc) {
+    return array(std::move(item), doc).at_least_items(1);
+  };
+  Node speeds = list(number("WOD speed.").in_range(0.0, 150.0), "WOD speeds (wind/speed_kt).");
+  speeds.check(distinct_numbers());
+  Node directions =
+      list(number("WOD direction, clockwise from the bow.").at_least(0.0).below(360.0),
+           "WOD directions (wind/direction_deg).");
+  directions.check(distinct_numbers());
+  Node azimuths = list(number("Azimuth of blade 1 at t = 0.").at_least(0.0).below(360.0),
+                       "Initial azimuths (initial_azimuth_deg).");
+  azimuths.check(distinct_numbers());
+  Node seeds = list(integer("Realization label.").at_least(0).dimensionless(),
+                    "Turbulence realizations: each label is a distinct case, whose turbulence "
+                    "seed is derived from the study seed and the case id (ignored by cases "
+                    "without turbulence).");
+  seeds.check(distinct_numbers());
+  Node spots = list(spot_schema(), "Landing spots.");
+  spots.check(distinct_names("spot"));
+  return object(
+      "The case matrix: every combination of the lists given (a list not given keeps the base "
+      "case's value), each a case of weight `weight`. Order: airwakes, spots, operations, wind "
+      "speeds, wind directions, initial azimuths, seeds (the last varies fastest).",
+      {
+          optional_absent("airwakes",
+                          list(environment::airwake_schema(),
+                               "Airwake models, each as a case's airwake block (replaces it)."),
+                          "the base case's airwake"),
+          optional_absent("spots", spots, "the base case's spot"),
+          optional_absent("operations",
+                          list(operation::operation_schema(),
+                               "Operations, each as a case's operation block (replaces it)."),
+                          "the base case's operation"),
+          optional_absent("wind_speeds_kt", speeds, "the base case's wind/speed_kt"),
+          optional_absent("wind_directions_deg", directions, "the base case's wind/direction_deg"),
+          optional_absent("initial_azimuths_deg", azimuths, "the base case's initial_azimuth_deg"),
+          optional_absent("seeds", seeds, "one realization (label 0)"),
+          optional("weight",
+                   number("Weight of each matrix case in mean and CVaR aggregates.")
+                       .positive()
+                       .dimensionless(),
+                   1.0),
+      });
+}
+
+Node extra_case_schema() {
+  return object(
+      "An explicit case: the base case with the blocks given here replacing its own.",
+      {
+          required("name", string("Name, unique among the extra cases (its id is "
+                                  "\"extra:NAME\").")),
+          optional("weight",
+                   number("Weight in mean and CVaR aggregates.").positive().dimensionless(), 1.0),
+          optional_absent("operation", operation::operation_schema(), "the base case's"),
+          optional_absent("controls", operation::controls_schema(), "the base case's"),
+          optional_absent("wind", environment::wind_schema(), "the base case's"),
+          optional_absent("airwake", environment::airwake_schema(), "the base case's"),
+          optional_absent("ship", environment::ship_schema(), "the base case's"),
+          optional_absent("turbulence", environment::turbulence_schema(), "the base case's"),
+          optional_absent("initial_azimuth_deg",
+                          number("Azimuth of blade 1 at t = 0.").at_least(0.0).below(360.0),
+                          "the base case's"),
+      });
+}
+
+// ------------------------------------------------------------ objective and constraints
+
+/// A metric and its aggregate over the cases, plus `more` fields in every alternative.
+Node aggregate_schema(const std::string& doc, const std::vector<Field>& more) {
+  auto with = [&](std::vector<Field> fields) {
+    fields.insert(fields.begin(), required("metric", choice("Case metric (by name, as in "
+                                                            "metrics.json; list in the docs).",
+                                                            case_metric_names())));
+    fields.insert(fields.end(), more.begin(), more.end());
+    return fields;
+  };
+  Node rho = number("KS parameter ρ, in 1/(the metric's unit): larger is closer to the max.")
+                 .positive()
+                 .dimensionless();
+  Node alpha = number("CVaR level α: the mean of the worst (1 − α) weighted share.")
+                   .above(0.0)
+                   .below(1.0)
+                   .dimensionless();
+  return variant(
+      "aggregate", doc,
+      {
+          {"max", object("The worst case: max over the cases.", with({}))},
+          {"mean", object("The weighted mean over the cases.", with({}))},
+          {"ks", object("Kreisselmeier–Steinhauser smooth max: g_max + ln(Σ exp(ρ (g_i − "
+                        "g_max))) / ρ.",
+                        with({required("rho", rho)}))},
+          {"cvar",
+           object("Conditional value at risk at level α.",
+                  with({required("alpha", alpha),
+                        optional("over",
+                                 choice("\"cases\": over all cases; \"seeds\": over the seeds "
+                                        "of each group of cases that differ only in seed, "
+                                        "then the worst group.",
+                                        {"cases", "seeds"}),
+                                 "cases")}))},
+          {"epigraph", object("Every case separately: minimize t subject to g_i ≤ t (objective, "
+                              "ipopt only), or g_i ≤ limit for each case (constraint).",
+                              with({}))},
+      });
+}
+
+Node metric_constraint_schema() {
+  Node n = aggregate_schema(
+      "A constraint on an aggregate of a case metric: at most a value, or at most a multiple "
+      "of the baseline design's aggregate.",
+      {optional_absent("at_most", number("Upper limit, in the metric's unit.").dimensionless(),
+                       "at_most_times_baseline is used"),
+       optional_absent("at_most_times_baseline",
+                       number("Upper limit as a multiple of the baseline design's value (the "
+                              "initial point, evaluated first).")
+                           .positive()
+                           .dimensionless(),
+                       "at_most is used")});
+  n.check(Check{"exactly one of at_most and at_most_times_baseline",
+                [](const json& v, const std::string& ptr, const Report& report) {
+                  const bool a = v.contains("at_most"), b = v.contains("at_most_times_baseline");
+                  if (a == b) {
+                    report.add(ptr,
+                               "expected exactly one of \"at_most\" and "
+                               "\"at_most_times_baseline\", got " +
+                                   std::string(a ? "both" : "neither"));
+                  }
+                }});
+  return n;
+}
+
+// ------------------------------------------------------------ driver
+
+std::vector<Field> stop_fields(bool tolerances) {
+  std::vector<Field> f{
+      optional("max_evaluations",
+               integer("Largest number of design points evaluated (each over every case).")
+                   .in_range(1, 1000000)
+                   .dimensionless(),
+               200),
+      optional_absent("max_wall_time_s", number("Wall-time budget.").positive(),
+                      "no wall-time limit"),
+      optional("seed",
+               integer("Study seed: seeds the driver's random numbers and, with each case id, "
+                       "the cases' turbulence.")
+                   .at_least(0)
+                   .dimensionless(),
+               1),
+  };
+  if (tolerances) {
+    f.push_back(optional("ftol_rel",
+                         number("Stop when the objective changes by less than this fraction.")
+                             .nonnegative()
+                             .dimensionless(),
+                         1e-4));
+    f.push_back(optional("xtol_rel",
+                         number("Stop when every variable changes by less than this fraction.")
+                             .nonnegative()
+                             .dimensionless(),
+                         1e-3));
+  }
+  return f;
+}
+
+std::vector<Field> with_fields(std::vector<Field> base, std::vector<Field> more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+
+Node driver_schema() {
+  auto nlopt = [](const std::string& doc) { return object(doc, stop_fields(true)); };
+  return variant(
+      "algorithm", "The driver: an NLopt optimizer, Ipopt, or a design of experiments.",
+      {
+          {"nlopt_cobyla", nlopt("NLopt COBYLA: local, derivative-free, with constraints.")},
+          {"nlopt_bobyqa", nlopt("NLopt BOBYQA: local, derivative-free, bounds only.")},
+          {"nlopt_sbplx", nlopt("NLopt Sbplx (Subplex): local, derivative-free, bounds only.")},
+          {"nlopt_direct_l", nlopt("NLopt DIRECT-L: global, deterministic, bounds only.")},
+          {"nlopt_crs2_lm", nlopt("NLopt CRS2 with local mutation: global, seeded.")},
+          {"nlopt_isres", nlopt("NLopt ISRES: global, seeded, with constraints.")},
+          {"nlopt_mlsl",
+           object("NLopt MLSL: global multistart (low-discrepancy) of a local optimizer.",
+                  with_fields(stop_fields(true),
+                              {optional("local_algorithm",
+                                        choice("The local optimizer.",
+                                               {"nlopt_cobyla", "nlopt_bobyqa", "nlopt_sbplx"}),
+                                        "nlopt_bobyqa")}))},
+          {"ipopt",
+           object("Ipopt on the epigraph form, with finite-difference gradients.",
+                  with_fields(
+                      stop_fields(false),
+                      {optional("tol",
+                                number("Ipopt's convergence tolerance.").positive().dimensionless(),
+                                1e-4),
+                       optional("fd_step_over_scale",
+                                number("Finite-difference step as a fraction of each "
+                                       "variable's scale.")
+                                    .above(0.0)
+                                    .at_most(0.5)
+                                    .dimensionless(),
+                                0.01)}))},
+          {"doe_full_factorial",
+           object("Full factorial design: `levels` evenly spaced values of each variable "
+                  "(bounds included), levels^n design points.",
+                  with_fields(
+                      stop_fields(false),
+                      {optional("levels",
+                                integer("Values per variable.").in_range(2, 1000).dimensionless(),
+                                3)}))},
+          {"doe_lhs",
+           object("Latin hypercube sample of `samples` design points (seeded).",
+                  with_fields(
+                      stop_fields(false),
+                      {required("samples",
+                                integer("Design points.").in_range(1, 1000000).dimensionless())}))},
+          {"doe_oat",
+           object("One at a time around the baseline: each variable moved by ± step in turn "
+                  "(clipped to its bounds), 1 + 2n design points.",
+                  with_fields(stop_fields(false),
+                              {optional("step_over_scale",
+                                        number("Step as a fraction of each variable's scale.")
+                                            .above(0.0)
+                                            .at_most(1.0)
+                                            .dimensionless(),
+                                        0.1)}))},
+      });
+}
+
+Node failure_policy_schema() {
+  Node value = number(
+                   "Value used in place of every metric of a failed case (in each "
+                   "metric's unit; choose it worse than any real design).")
+                   .dimensionless();
+  Node then = choice("What happens when the retries fail too.", {"abort", "penalize", "skip_case"});
+  Node retry = object(
+      "Rerun a failed case with azimuth_step_deg and max_time_step_s halved (again at each "
+      "retry), then apply `then`.",
+      {optional("retries", integer("Reruns.").in_range(1, 5).dimensionless(), 1),
+       optional("then", then, "abort"),
+       optional_absent("value", value, "no penalty (required when then is \"penalize\")")});
+  retry.check(Check{"value is given when then is penalize",
+                    [](const json& v, const std::string& ptr, const Report& report) {
+                      if (v.value("then", "abort") == "penalize" && !v.contains("value")) {
+                        report.add(ptr, "missing required key \"value\" (then is \"penalize\")");
+                      }
+                    }});
+  return variant(
+      "action",
+      "What a failed transient (diverging run, data that cannot serve the wind) does. Every "
+      "failure is recorded with its reason; a failed case is never reported as a good design.",
+      {
+          {"abort", object("Stop the study and exit 1 with the reason.", {})},
+          {"penalize",
+           object("Use `value` for every metric of the failed case.", {required("value", value)})},
+          {"skip_case", object("Leave the failed case out of the design point's aggregates (a "
+                               "design point whose cases all fail is a failed design point).",
+                               {})},
+          {"retry", retry},
+      });
+}
+
+// ------------------------------------------------------------ cross checks
+
+/// Names of the design variables, in order.
+std::vector<std::string> variable_names(const json& study) {
+  std::vector<std::string> names;
+  for (const auto& v : study["design_variables"]) names.push_back(v["name"].get<std::string>());
+  return names;
+}
+
+void check_constraints(const json& v, const std::string& ptr, const Report& report) {
+  const std::vector<std::string> names = variable_names(v);
+  if (!v.contains("constraints")) return;
+  for (std::size_t i = 0; i < v["constraints"].size(); ++i) {
+    const json& c = v["constraints"][i];
+    const std::string cp = ptr + "/constraints/" + std::to_string(i);
+    std::vector<std::size_t> index;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::string name = c["less_equal"][k].get<std::string>();
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+        report.add(cp + "/less_equal/" + std::to_string(k),
+                   "no design variable is named \"" + name + "\" (design variables: " + list + ")");
+      } else {
+        index.push_back(static_cast<std::size_t>(it - names.begin()));
+      }
+    }
+    if (index.size() != 2) continue;
+    if (index[0] == index[1]) {
+      report.add(cp + "/less_equal/1", "expected two different design variables");
+      continue;
+    }
+    const double gap = c.value("gap", 0.0);
+    const json& a = v["design_variables"][index[0]];
+    const json& b = v["design_variables"][index[1]];
+    if (a["lower"].get<double>() + gap > b["upper"].get<double>()) {
+      report.add(cp, "no design in the bounds satisfies it: lower of \"" + names[index[0]] +
+                         "\" + gap = " + json(a["lower"].get<double>() + gap).dump() +
+                         " exceeds the upper bound of \"" + names[index[1]] + "\", " +
+                         b["upper"].dump());
+    }
+  }
+}
+
+void check_unique_variables(const json& v, const std::string& ptr, const Report& report) {
+  const std::vector<std::string> names = variable_names(v);
+  for (std::size_t i = 1; i < names.size(); ++i) {
+    if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) !=
+        names.begin() + static_cast<std::ptrdiff_t>(i)) {
+      report.add(ptr + "/design_variables/" + std::to_string(i) + "/name",
+                 "another design variable is already named \"" + names[i] + "\"");
+    }
+  }
+}
+
+void check_case_count(const json& v, const std::string& ptr, const Report& report) {
+  double count = 1.0;
+  for (const char* k : {"airwakes", "spots", "operations", "wind_speeds_kt", "wind_directions_deg",
+                        "initial_azimuths_deg", "seeds"}) {
+    if (v.contains("cases") && v["cases"].contains(k)) {
+      count *= static_cast<double>(v["cases"][k].size());
+    }
+  }
+  if (v.contains("extra_cases")) count += static_cast<double>(v["extra_cases"].size());
+  if (count > static_cast<double>(kMaxStudyCases)) {
+    report.add(ptr + "/cases", "the matrix and extra cases expand to " + json(count).dump() +
+                                   " cases, more than the limit of " +
+                                   std::to_string(kMaxStudyCases));
+  }
+}
+
+/// Aggregates that fit the driver: the epigraph objective needs Ipopt, Ipopt needs
+/// smooth aggregates.
+/// The driver's algorithm of a study document (absent driver: the default).
+std::string algorithm_of(const json& v) {
+  return v.contains("driver") ? v["driver"]["algorithm"].get<std::string>() : "nlopt_cobyla";
+}
+
+void check_aggregates(const json& v, const std::string& ptr, const Report& report) {
+  const std::string algorithm = algorithm_of(v);
+  const bool ipopt = algorithm == "ipopt";
+  const std::string objective = v["objective"]["aggregate"].get<std::string>();
+  if (objective == "epigraph" && !ipopt) {
+    report.add(ptr + "/objective/aggregate",
+               "the epigraph objective is the gradient-based form of \"max\" and needs the "
+               "\"ipopt\" driver; with \"" +
+                   algorithm + "\" use \"max\"");
+  }
+  auto nonsmooth = [](const std::string& a) { return a == "max" || a == "cvar"; };
+  if (!ipopt) return;
+  if (nonsmooth(objective)) {
+    report.add(ptr + "/objective/aggregate",
+               "ipopt needs a smooth objective: \"epigraph\" (for the worst case), \"ks\" or "
+               "\"mean\", got \"" +
+                   objective + "\"");
+  }
+  for (std::size_t i = 0;
+       v.contains("constraints_on_metrics") && i < v["constraints_on_metrics"].size(); ++i) {
+    const std::string a = v["constraints_on_metrics"][i]["aggregate"].get<std::string>();
+    if (nonsmooth(a)) {
+      report.add(ptr + "/constraints_on_metrics/" + std::to_string(i) + "/aggregate",
+                 "ipopt needs smooth constraints: \"epigraph\" (every case), \"ks\" or \"mean\", "
+                 "got \"" +
+                     a + "\"");
+    }
+  }
+}
+
+/// The design of experiments fits in max_evaluations.
+void check_doe_size(const json& v, const std::string& ptr, const Report& report) {
+  if (!v.contains("driver")) return;
+  const json& d = v["driver"];
+  const std::string algorithm = algorithm_of(v);
+  const double n = static_cast<double>(v["design_variables"].size());
+  const double budget = d.value("max_evaluations", 200.0);
+  double points = 0.0;
+  if (algorithm == "doe_full_factorial") points = std::pow(d.value("levels", 3.0), n);
+  if (algorithm == "doe_lhs") points = d["samples"].get<double>();
+  if (algorithm == "doe_oat") points = 1.0 + 2.0 * n;
+  if (points > budget) {
+    report.add(ptr + "/driver/max_evaluations",
+               "the " + algorithm + " design has " + json(points).dump() +
+                   " design points, more than max_evaluations (" + json(budget).dump() + ")");
+  }
+}
+
+Node make_study_schema() {
+  Node n = object(
+      "A design study: design variables (numbers of a base rotor and a base case, addressed "
+      "by JSON pointers), the matrix of cases each design point is judged on, the objective "
+      "and constraints over case metrics, the driver and the failure policy.",
       {
           required("kind", choice("File kind.", {"study"})),
           required("name", string("Name shown in results.")),
-          optional_absent("description", string("Free text."), "no description"),
-          required("cases", array(path("Case file.").refers_to("case"),
-                                  "Airwake cases the design is judged on.")
-                                .at_least_items(1)),
+          optional_absent("description", string("Free text: what the study shows."),
+                          "no description"),
+          optional_absent("rotor", path("Base rotor file.").refers_to("rotor"),
+                          "the base case's rotor"),
+          required("case", path("Base case file: the template every case starts from (its "
+                                "rotor key is replaced by the study's rotor).")
+                               .refers_to("case")),
           required("design_variables",
                    array(design_variable_schema(), "Design variables.").at_least_items(1)),
-          optional("objective",
-                   choice("Objective over the cases.",
-                          {"worst_down_tip", "worst_abs_tip", "smooth_max_down_tip"}),
-                   "worst_down_tip"),
-          optional("driver",
-                   choice("Optimizer.", {"nlopt_cobyla", "nlopt_bobyqa", "ipopt", "grid"}),
-                   "nlopt_cobyla"),
-          optional("max_evaluations", integer("Evaluation budget.").in_range(1, 1000000), 200),
+          optional("constraints",
+                   array(linear_constraint_schema(), "Linear constraints between variables."),
+                   json::array()),
+          optional("cases", matrix_schema(), json::object()),
+          optional("extra_cases",
+                   array(extra_case_schema(), "Explicit cases after the matrix's, in order.")
+                       .check(distinct_names("extra case")),
+                   json::array()),
+          required(
+              "objective",
+              aggregate_schema("The objective, minimized: an aggregate of a case metric.", {})),
+          optional("constraints_on_metrics",
+                   array(metric_constraint_schema(), "Constraints on aggregates of case metrics."),
+                   json::array()),
+          optional("driver", driver_schema(), json{{"algorithm", "nlopt_cobyla"}}),
+          optional("failure_policy", failure_policy_schema(), json{{"action", "abort"}}),
+          optional_absent("solver", dynamics::solver_schema(),
+                          "every case uses the base case's solver block"),
       });
+  n.check(Check{"design variable names are distinct", check_unique_variables});
+  n.check(Check{"constraints name two different design variables and can hold within the bounds",
+                check_constraints});
+  n.check(Check{"at most " + std::to_string(kMaxStudyCases) + " cases", check_case_count});
+  n.check(
+      Check{"the epigraph objective needs ipopt; ipopt needs smooth aggregates", check_aggregates});
+  n.check(Check{"a design of experiments fits in max_evaluations", check_doe_size});
+  return n;
 }
 
 }  // namespace
@@ -64,6 +589,15 @@ Node make_study_schema() {
 const Node& study_schema() {
   static const Node kSchema = make_study_schema();
   return kSchema;
+}
+
+const std::vector<std::string>& driver_algorithms() {
+  static const std::vector<std::string> kAlgorithms = [] {
+    std::vector<std::string> out;
+    for (const auto& [tag, alt] : driver_schema().alternatives) out.push_back(tag);
+    return out;
+  }();
+  return kAlgorithms;
 }
 
 }  // namespace bladesail::optim

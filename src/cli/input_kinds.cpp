@@ -11,6 +11,7 @@
 #include "environment/airwake_grid.hpp"
 #include "environment/environment_loader.hpp"
 #include "operation/operation_loader.hpp"
+#include "optim/study.hpp"
 #include "optim/study_schema.hpp"
 #include "rotor/rotor.hpp"
 
@@ -65,12 +66,15 @@ void check_document(const json& doc, const std::filesystem::path& file,
 /// A valid case or SHOL file is also loaded, as `run` and `shol` would load
 /// it: the checks that need the rotor and the data (bounded work,
 /// analysis/work_limits.hpp; whether a case's airwake data cover its wind)
-/// then fail in `validate` too.
+/// then fail in `validate` too. A study is loaded as `study` will load it:
+/// its pointers, bounds and expanded cases are checked against the base
+/// documents (optim/study.hpp).
 void check_work(const std::filesystem::path& file, const std::string& kind,
                 std::vector<InputIssue>& issues) {
   try {
     if (kind == "case") (void)analysis::load_case(file);
     if (kind == "shol") (void)analysis::load_shol(file);
+    if (kind == "study") (void)optim::load_study(file);
   } catch (const InputError& e) {
     issues.insert(issues.end(), e.issues().begin(), e.issues().end());
   }

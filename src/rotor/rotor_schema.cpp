@@ -17,7 +17,9 @@ Node stop_schema(const std::string& which) {
   return object(
       "The " + which + " stop: a rotational spring acting on the hinge angle beyond angle_deg.",
       {
-          required("angle_deg", number("Hinge angle at which the stop is reached.")),
+          required("angle_deg", number("Hinge angle at which the stop is reached (the "
+                                       "hinge range the models are meant for).")
+                                    .in_range(-45.0, 45.0)),
           required("stiffness_N_m_per_rad",
                    number("Rotational stiffness of the stop in contact.").positive()),
           optional("damping_N_m_s_per_rad",

@@ -205,5 +205,18 @@ TEST(Cli, HelpListsEverySubcommandAndUnknownOptionsExitTwo) {
   EXPECT_EQ(run({}, out, err), kExitBadInput);
 }
 
+TEST_F(ValidateTest, StudyPointersAndBoundsAreCheckedAgainstTheBaseDocuments) {
+  json study = read_json_file(kRoot / "tests/fuzz/seeds/study.json");
+  study["case"] = (kRoot / "studies/examples/h46_engage_linear.json").string();
+  const RunResult ok = run_cli({"validate", write("study.json", study).string()});
+  EXPECT_EQ(ok.code, kExitOk) << ok.err;
+  study["design_variables"][1]["targets"][0]["pointer"] = "/hub/stops/droop/angle";
+  study["design_variables"][0]["upper"] = 40;  // Collective is limited to [-30, 30].
+  const RunResult bad = run_cli({"validate", write("study.json", study).string()});
+  EXPECT_EQ(bad.code, kExitBadInput);
+  EXPECT_NE(bad.err.find("/design_variables/1/targets/0/pointer"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("/design_variables/0/upper"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace bladesail::cli
