@@ -214,8 +214,9 @@ void check_range(const Study& s, const DesignVariable& v, const Target& t, std::
     const double value = t.factor * bound;
     if (!schema::accepts_number(*node, value)) {
       issues.push_back({s.file.string(), vp + "/" + key,
-                        "factor × " + std::string(key) + " = " + shortest(value) + " is outside the range of " +
-                            what + ": expected " + schema::range_description(*node)});
+                        "factor × " + std::string(key) + " = " + shortest(value) +
+                            " is outside the range of " + what + ": expected " +
+                            schema::range_description(*node)});
     }
   }
 }
