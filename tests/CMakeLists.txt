@@ -35,6 +35,12 @@ foreach(suite unit verification slow examples root)
   endforeach()
 endforeach()
 
+# The command-line suite also drives the real program (signals to a child).
+if(TARGET unit_cli_tests)
+  add_dependencies(unit_cli_tests bladesail_exe)
+  target_compile_definitions(unit_cli_tests PRIVATE BLADESAIL_EXE="$<TARGET_FILE:bladesail_exe>")
+endif()
+
 if(BLADESAIL_BUILD_BENCHMARKS)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   if(bench_sources)

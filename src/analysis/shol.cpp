@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <iomanip>
 #include <limits>
 #include <ostream>
 #include <sstream>
 
 #include "analysis/case_schema.hpp"
-#include "core/csv_table.hpp"
 #include "analysis/work_limits.hpp"
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "core/output_file.hpp"
@@ -57,6 +58,58 @@ CaseMeasures measures_of(const Result& r) {
   }
   m.metrics = r.metrics_json();
   return m;
+}
+
+namespace {
+
+json number_json(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+  return v;
+}
+
+double number_from(const json& j, const char* key) {
+  const json& v = j.at(key);
+  if (v.is_number()) return v.get<double>();
+  const std::string t = v.get<std::string>();
+  if (t == "NaN") return std::numeric_limits<double>::quiet_NaN();
+  if (t == "Infinity") return std::numeric_limits<double>::infinity();
+  if (t == "-Infinity") return -std::numeric_limits<double>::infinity();
+  throw ComputationError(std::string("recorded measures: ") + key + " is not a number");
+}
+
+}  // namespace
+
+json measures_json(const CaseMeasures& m) {
+  return {{"ok", m.ok},
+          {"failure", m.failure},
+          {"max_down_tip_pct_R", number_json(m.max_down_tip_pct_R)},
+          {"max_up_tip_pct_R", number_json(m.max_up_tip_pct_R)},
+          {"droop_impacts", m.droop_impacts},
+          {"flap_impacts", m.flap_impacts},
+          {"max_abs_root_flap_moment_N_m", number_json(m.max_abs_root_flap_moment_N_m)},
+          {"max_abs_root_lag_moment_N_m", number_json(m.max_abs_root_lag_moment_N_m)},
+          {"max_rotor_aero_torque_N_m", number_json(m.max_rotor_aero_torque_N_m)},
+          {"metrics", m.metrics}};
+}
+
+CaseMeasures measures_from_json(const json& j) {
+  try {
+    CaseMeasures m;
+    m.ok = j.at("ok").get<bool>();
+    m.failure = j.at("failure").get<std::string>();
+    m.max_down_tip_pct_R = number_from(j, "max_down_tip_pct_R");
+    m.max_up_tip_pct_R = number_from(j, "max_up_tip_pct_R");
+    m.droop_impacts = j.at("droop_impacts").get<int>();
+    m.flap_impacts = j.at("flap_impacts").get<int>();
+    m.max_abs_root_flap_moment_N_m = number_from(j, "max_abs_root_flap_moment_N_m");
+    m.max_abs_root_lag_moment_N_m = number_from(j, "max_abs_root_lag_moment_N_m");
+    m.max_rotor_aero_torque_N_m = number_from(j, "max_rotor_aero_torque_N_m");
+    m.metrics = j.at("metrics");
+    return m;
+  } catch (const json::exception& e) {
+    throw ComputationError(std::string("malformed recorded measures: ") + e.what());
+  }
 }
 
 std::string SholCriteria::validate() const {
@@ -160,11 +213,19 @@ struct PlannedPoint {
   std::string pass;
 };
 
-/// Runs every transient of the planned points in parallel; returns the points.
-std::vector<SholPoint> run_pass(const std::vector<PlannedPoint>& planned,
-                                const std::vector<double>& dirs, const SholSearch& search,
-                                const SholCriteria& criteria, const CaseEvaluator& evaluate,
-                                const ProgressCallback& progress, int pass_number) {
+/// The points of one pass; `finished[p]` is false for a point with a
+/// transient that did not run (the sweep was cancelled).
+struct PassResult {
+  std::vector<SholPoint> points;
+  std::vector<bool> finished;
+};
+
+/// Runs every transient of the planned points in parallel, stopping early
+/// when search.cancel is raised; returns the points.
+PassResult run_pass(const std::vector<PlannedPoint>& planned, const std::vector<double>& dirs,
+                    const SholSearch& search, const SholCriteria& criteria,
+                    const CaseEvaluator& evaluate, const ProgressCallback& progress,
+                    int pass_number) {
   const std::size_t per_point = search.initial_azimuths_deg.size() * search.seeds.size();
   std::vector<SholRun> runs(planned.size() * per_point);
   for (std::size_t p = 0; p < planned.size(); ++p) {
@@ -177,11 +238,20 @@ std::vector<SholPoint> run_pass(const std::vector<PlannedPoint>& planned,
   const int n = static_cast<int>(runs.size());
   const std::string label = "pass " + std::to_string(pass_number);
   int done = 0;
+  std::vector<char> ran(runs.size(), 0);
+  std::atomic<bool> stop{false};  // set by an OutputError
+  std::exception_ptr output_error;
 #pragma omp parallel for num_threads(search.threads) schedule(dynamic)
   for (int i = 0; i < n; ++i) {
+    if (stop.load() || (search.cancel && search.cancel->load())) continue;
     SholRun& r = runs[static_cast<std::size_t>(i)];
     try {
       r.measures = evaluate(r.c);
+    } catch (const OutputError&) {
+#pragma omp critical(shol_output_error)
+      if (!output_error) output_error = std::current_exception();
+      stop.store(true);
+      continue;
     } catch (const std::exception& e) {
       r.measures = CaseMeasures{};
       r.measures.ok = false;
@@ -192,14 +262,20 @@ std::vector<SholPoint> run_pass(const std::vector<PlannedPoint>& planned,
       r.measures.failure = "an unknown exception";
     }
     r.verdict = judge(criteria, r.measures);
+    ran[static_cast<std::size_t>(i)] = 1;
 #pragma omp critical(shol_progress)
     {
       ++done;
       if (progress) progress(done, n, label);
     }
   }
-  std::vector<SholPoint> points(planned.size());
+  if (output_error) std::rethrow_exception(output_error);
+  PassResult out{std::vector<SholPoint>(planned.size()), std::vector<bool>(planned.size(), true)};
+  std::vector<SholPoint>& points = out.points;
   for (std::size_t p = 0; p < planned.size(); ++p) {
+    for (std::size_t k = 0; k < per_point; ++k) {
+      if (!ran[p * per_point + k]) out.finished[p] = false;
+    }
     SholPoint& pt = points[p];
     pt.direction_deg = runs[p * per_point].c.direction_deg;
     pt.speed_kt = planned[p].speed_kt;
@@ -210,7 +286,7 @@ std::vector<SholPoint> run_pass(const std::vector<PlannedPoint>& planned,
       pt.runs.push_back(std::move(r));
     }
   }
-  return points;
+  return out;
 }
 
 /// Moves one direction on after the verdict at the speed it ran.
@@ -292,10 +368,20 @@ SholResult run_shol(const SholSearch& search, const SholCriteria& criteria,
       owner.push_back(static_cast<int>(i));
     }
     if (planned.empty()) break;
+    if (search.cancel && search.cancel->load()) {
+      result.interrupted = true;
+      break;
+    }
     ++result.passes;
-    std::vector<SholPoint> points =
-        run_pass(planned, dirs, search, criteria, evaluate, progress, result.passes);
+    PassResult pass = run_pass(planned, dirs, search, criteria, evaluate, progress, result.passes);
+    std::vector<SholPoint>& points = pass.points;
     for (std::size_t p = 0; p < points.size(); ++p) {
+      // A point left unfinished by a cancellation is dropped: it is run
+      // again (or taken from the record) when the sweep is resumed.
+      if (!pass.finished[p]) {
+        result.interrupted = true;
+        continue;
+      }
       const int index = static_cast<int>(result.points.size());
       for (std::size_t i = 0; i < dirs.size(); ++i) {
         const bool mine =
@@ -309,14 +395,19 @@ SholResult run_shol(const SholSearch& search, const SholCriteria& criteria,
       for (const SholRun& r : points[p].runs) {
         ++result.transients;
         if (!r.measures.ok) ++result.failed_transients;
+        if (r.measures.reused) ++result.reused_transients;
       }
       result.points.push_back(std::move(points[p]));
     }
     result.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // Points dropped: the directions' states are mid-pass, stop here. (A
+    // cancellation that found every point finished stops at the top of the
+    // loop, unless no pass remains: the sweep is then complete.)
+    if (result.interrupted) break;
     if (on_pass) on_pass(result);
   }
-  result.complete = true;
+  result.complete = !result.interrupted;
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -467,6 +558,30 @@ CaseMeasures SholProblem::evaluate(const SholCase& sc) const {
   }
 }
 
+json SholProblem::transient_inputs(const SholCase& sc) const {
+  json shol = provenance.completed.at("shol");
+  for (const char* sweep_only :
+       {"directions_deg", "speed_step_kt", "speed_tolerance_kt", "initial_azimuths_deg",
+        "initial_azimuth_count", "turbulence_seeds", "criteria", "failure_policy"}) {
+    shol.erase(sweep_only);
+  }
+  json files = json::array();
+  // The first input is the SHOL file: its content is in the document above.
+  for (std::size_t i = 1; i < provenance.inputs.size(); ++i) {
+    files.push_back(provenance.inputs[i].hash);
+  }
+  return {{"rotor", provenance.completed.at("rotor")},
+          {"airfoil", provenance.completed.value("airfoil", json(nullptr))},
+          {"case", shol},
+          {"solver", shol.value("solver", json(nullptr))},
+          {"transient",
+           {{"direction_deg", sc.direction_deg},
+            {"speed_kt", sc.speed_kt},
+            {"initial_azimuth_deg", sc.initial_azimuth_deg},
+            {"seed", sc.seed}}},
+          {"files_xxh3_128", files}};
+}
+
 // ------------------------------------------------------------------ output
 
 namespace {
@@ -498,6 +613,7 @@ json shol_json(const SholProblem& p, const SholResult& r) {
   j["file"] = p.file.string();
   j["rotor"] = p.rotor.name;
   j["complete"] = r.complete;
+  j["interrupted"] = r.interrupted;
   j["failure_policy"] = p.failure_policy == FailurePolicy::kReport ? "report" : "fail";
   json crit{{"max_down_tip_pct_R", p.criteria.max_down_tip_pct_R}};
   if (p.criteria.max_up_tip_pct_R) crit["max_up_tip_pct_R"] = *p.criteria.max_up_tip_pct_R;
@@ -551,6 +667,7 @@ json shol_json(const SholProblem& p, const SholResult& r) {
   }
   j["statistics"] = {{"transients", r.transients},
                      {"failed_transients", r.failed_transients},
+                     {"reused_transients", r.reused_transients},
                      {"passes", r.passes},
                      {"wall_time_s", r.wall_time_s}};
   j["warnings"] = p.warnings;
@@ -571,9 +688,32 @@ std::vector<SholFailure> failures_of(const SholResult& r) {
   return list;
 }
 
-void write_shol_csv(const SholResult& r, const std::filesystem::path& file) {
+std::string incomplete_comment(const SholResult& r, const std::string& resume_command) {
+  if (r.complete) return "";
+  std::string command;
+  for (char ch : resume_command) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u >= 0x20 && u != 0x7f) command += ch;  // one line, whatever the paths hold
+  }
+  if (command.empty()) command = "bladesail shol FILE --out DIR --resume";
+  if (r.interrupted) return "# INCOMPLETE: interrupted, resume with " + command;
+  return "# INCOMPLETE: sweep in progress (" + std::to_string(r.passes) +
+         " passes done); if it was stopped, resume with " + command;
+}
+
+namespace {
+
+void start_csv(std::ostream& out, const SholResult& r, const std::string& resume_command) {
+  if (!r.complete) out << incomplete_comment(r, resume_command) << "\n";
+}
+
+}  // namespace
+
+void write_shol_csv(const SholResult& r, const std::filesystem::path& file,
+                    const std::string& resume_command) {
   AtomicFile csv(file);
   std::ostream& out = csv.stream();
+  start_csv(out, r, resume_command);
   out << "direction_deg,limit_kt,grid_limit_kt,first_unsafe_grid_kt,unsafe_kt,governing\n";
   out << std::setprecision(10);
   for (const SholDirection& d : r.directions) {
@@ -586,9 +726,11 @@ void write_shol_csv(const SholResult& r, const std::filesystem::path& file) {
   csv.commit();
 }
 
-void write_shol_envelope_csv(const SholResult& r, const std::filesystem::path& file) {
+void write_shol_envelope_csv(const SholResult& r, const std::filesystem::path& file,
+                             const std::string& resume_command) {
   AtomicFile csv(file);
   std::ostream& out = csv.stream();
+  start_csv(out, r, resume_command);
   out << "direction_deg,limit_kt\n" << std::setprecision(10);
   std::vector<std::pair<double, double>> env;
   for (const SholDirection& d : r.directions) env.emplace_back(d.direction_deg, d.limit_kt);
@@ -611,9 +753,11 @@ void write_shol_envelope_csv(const SholResult& r, const std::filesystem::path& f
   csv.commit();
 }
 
-void write_shol_points_csv(const SholResult& r, const std::filesystem::path& file) {
+void write_shol_points_csv(const SholResult& r, const std::filesystem::path& file,
+                           const std::string& resume_command) {
   AtomicFile csv(file);
   std::ostream& out = csv.stream();
+  start_csv(out, r, resume_command);
   out << "direction_deg,speed_kt,safe,pass,governing,utilization,failed\n" << std::setprecision(10);
   for (const SholPoint& p : r.points) {
     out << p.direction_deg << "," << p.speed_kt << "," << (p.verdict.safe ? 1 : 0) << "," << p.pass
@@ -641,7 +785,17 @@ PlotOverlay read_plot_overlay(const std::filesystem::path& folder) {
   const CsvTable table = CsvTable::read(folder / "shol_envelope.csv");
   const std::vector<double>& dir = table.column("direction_deg");
   const std::vector<double>& speed = table.column("limit_kt");
-  PlotOverlay overlay{doc["name"].get<std::string>(), {}};
+  PlotOverlay overlay{doc["name"].get<std::string>(), {}, true};
+  // A partial envelope is drawn only as what it is.
+  const bool marked_complete =
+      doc.contains("complete") && doc["complete"].is_boolean() && doc["complete"].get<bool>();
+  const bool commented_incomplete =
+      std::any_of(table.comments().begin(), table.comments().end(),
+                  [](const std::string& c) { return c.rfind("INCOMPLETE", 0) == 0; });
+  if (!marked_complete || commented_incomplete) {
+    overlay.complete = false;
+    overlay.label += " (incomplete)";
+  }
   for (std::size_t i = 0; i < table.rows(); ++i) {
     if (!std::isfinite(dir[i]) || !std::isfinite(speed[i])) {
       throw InputError(table.label(), "line " + std::to_string(table.row_lines()[i]),

@@ -18,12 +18,21 @@
 //
 // Each pass is a precomputed list of transients run in parallel (OpenMP,
 // dynamic schedule, each transient single-threaded), stored by index, so the
-// result is the same at any thread count.
+// result is the same at any thread count. The search is a deterministic
+// function of the transients' measures, so a sweep resumed from recorded
+// transients (an evaluator that looks them up) retraces the same passes and
+// gives the same result as an uninterrupted one.
+//
+// Interruption: when SholSearch::cancel becomes true, no new transient starts;
+// those running finish, the points of the pass whose transients all finished
+// are kept, and run_shol returns a result with complete = false and
+// interrupted = true (the caller writes it marked incomplete).
 //
 // Conventions: directions in degrees clockwise from the bow, where the wind
 // comes from; speeds in knots; tip deflections in %R (see metrics.hpp).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -57,7 +66,17 @@ struct CaseMeasures {
   double max_abs_root_lag_moment_N_m = 0.0;
   double max_rotor_aero_torque_N_m = 0.0;
   nlohmann::json metrics;  ///< The run's metrics.json document (may be null).
+  /// Taken from the record of an earlier run, not computed (counted in
+  /// SholResult::reused_transients; not stored in the payload).
+  bool reused = false;
 };
+
+/// The measures as JSON (the recorder's payload): every member but `reused`,
+/// non-finite numbers as the strings "NaN", "Infinity", "-Infinity", so that
+/// measures_from_json(measures_json(m)) == m exactly (doubles round-trip).
+nlohmann::json measures_json(const CaseMeasures& m);
+/// The inverse of measures_json; throws ComputationError on a malformed document.
+CaseMeasures measures_from_json(const nlohmann::json& j);
 
 /// Reduces a Result to its measures (keeps the metrics document).
 CaseMeasures measures_of(const Result& r);
@@ -95,6 +114,10 @@ struct SholSearch {
   std::vector<double> initial_azimuths_deg{0.0};
   std::vector<std::int64_t> seeds{1};
   int threads = 1;  ///< Transients run in parallel.
+  /// Cancellation token (may be null): once true, the sweep stops starting
+  /// transients and returns an interrupted result (see the top of the file).
+  /// The caller owns it; run_shol only reads it.
+  const std::atomic<bool>* cancel = nullptr;
   std::string validate() const;
   std::vector<double> directions() const;
   std::vector<double> grid_speeds() const;  ///< 0, Δ, ..., and max_speed_kt itself.
@@ -131,9 +154,11 @@ struct SholResult {
   std::vector<SholPoint> points;
   long transients = 0;
   long failed_transients = 0;
+  long reused_transients = 0;  ///< Taken from a record (CaseMeasures::reused).
   int passes = 0;
   double wall_time_s = 0.0;
-  bool complete = false;  ///< False in the partial results written between passes.
+  bool complete = false;     ///< False in the partial results written between passes.
+  bool interrupted = false;  ///< Stopped by SholSearch::cancel (complete is false).
 };
 
 using CaseEvaluator = std::function<CaseMeasures(const SholCase&)>;
@@ -144,7 +169,10 @@ using ProgressCallback = std::function<void(int, int, const std::string&)>;
 
 /// Runs the search. The evaluator must be thread-safe and must not throw
 /// (CaseMeasures::ok = false for a failure); exceptions it throws anyway are
-/// caught and the transient is marked failed.
+/// caught and the transient is marked failed, except OutputError (e.g. the
+/// evaluation recorder cannot write): it stops the sweep like a cancellation
+/// (running transients finish) and is rethrown after the pass, so a result
+/// that cannot be recorded is never passed off as a failed transient.
 SholResult run_shol(const SholSearch& search, const SholCriteria& criteria,
                     const CaseEvaluator& evaluate, const PassCallback& on_pass = {},
                     const ProgressCallback& progress = {});
@@ -174,6 +202,15 @@ struct SholProblem {
   Case case_for(const SholCase& sc) const;
   /// simulate() of that case, single-threaded; never throws.
   CaseMeasures evaluate(const SholCase& sc) const;
+  /// Everything one transient depends on, for its record key
+  /// (optim::evaluation_key): the completed rotor and airfoil documents, the
+  /// completed SHOL document less the sweep-only settings (directions, speed
+  /// grid and tolerance, initial azimuths, seeds, criteria, failure policy),
+  /// the transient's wind, initial azimuth and seed, the solver settings, and
+  /// the content hashes of every file read but the SHOL file itself (tables,
+  /// profiles, airwake data). A change to any of them changes the key; a
+  /// wider sweep or other criteria reuse the transients already run.
+  nlohmann::json transient_inputs(const SholCase& sc) const;
 };
 
 /// Reads and validates a SHOL file and the files it refers to, and refuses
@@ -201,22 +238,37 @@ inline constexpr double kMaxSholTransients = 1e6;
 /// The shol.json document (settings, failure policy, envelope, every point
 /// and run, the failed transients with their reasons, the provenance).
 nlohmann::json shol_json(const SholProblem& problem, const SholResult& result);
+/// The first line of each CSV of an incomplete result (without its new
+/// line), "" for a complete one: "# INCOMPLETE: interrupted, resume with
+/// RESUME" for an interrupted sweep, "# INCOMPLETE: sweep in progress (N
+/// passes done); if it was stopped, resume with RESUME" between passes.
+/// RESUME is `resume_command` with control characters removed (one line).
+std::string incomplete_comment(const SholResult& result, const std::string& resume_command);
+
 /// shol.csv: one row per direction (the envelope).
-void write_shol_csv(const SholResult& result, const std::filesystem::path& file);
+void write_shol_csv(const SholResult& result, const std::filesystem::path& file,
+                    const std::string& resume_command = "");
 /// shol_envelope.csv: the envelope as a closed polygon for the plot: the
 /// directions in increasing order, the first repeated at +360 deg, the speed
 /// interpolated linearly in direction at least every degree in between.
-void write_shol_envelope_csv(const SholResult& result, const std::filesystem::path& file);
+void write_shol_envelope_csv(const SholResult& result, const std::filesystem::path& file,
+                             const std::string& resume_command = "");
 /// shol_points.csv: one row per (direction, speed) point run; `failed` is 1
 /// when a transient of the point failed (the point is then unsafe too).
-void write_shol_points_csv(const SholResult& result, const std::filesystem::path& file);
-// Every writer above replaces its file atomically and throws OutputError
-// (core/output_file.hpp).
+void write_shol_points_csv(const SholResult& result, const std::filesystem::path& file,
+                           const std::string& resume_command = "");
+// Every writer above starts with incomplete_comment() when the result is
+// incomplete (a partial envelope never looks like a finished one), replaces
+// its file atomically and throws OutputError (core/output_file.hpp).
 
 /// Another SHOL result's envelope, overlaid on the plot.
 struct PlotOverlay {
   std::string label;                               ///< The other SHOL's name.
   std::vector<std::pair<double, double>> polygon;  ///< (direction_deg, limit_kt).
+  /// False when FOLDER holds an incomplete sweep (shol.json "complete" not
+  /// true, or an INCOMPLETE comment in shol_envelope.csv): the label then
+  /// ends in " (incomplete)" and the caller warns.
+  bool complete = true;
 };
 /// Reads the name in FOLDER/shol.json and the polygon in
 /// FOLDER/shol_envelope.csv; throws InputError if either is missing or bad.

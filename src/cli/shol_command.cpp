@@ -1,18 +1,35 @@
-// `bladesail shol SHOL.json --out DIR [--json] [--threads N] [--compare DIR...]`:
-// the ship/helicopter operating limit envelope. Writes DIR/shol.json,
-// DIR/shol.csv, DIR/shol_envelope.csv, DIR/shol_points.csv after every pass
-// (finished work is never lost; each file replaced atomically), then
+// `bladesail shol SHOL.json --out DIR [--json] [--threads N] [--compare DIR...]
+// [--resume]`: the ship/helicopter operating limit envelope. Writes
+// DIR/shol.json, DIR/shol.csv, DIR/shol_envelope.csv, DIR/shol_points.csv
+// after every pass (finished work is never lost; each file replaced
+// atomically; marked incomplete until the sweep ends), then
 // DIR/shol_compare_K.csv (the --compare envelopes), DIR/shol.gp and
 // DIR/shol.svg (drawn by gnuplot from the script, which a user can edit and
 // re-run in DIR). Exit 1 when transients failed and the failure policy is
 // "fail" (the default).
+//
+// Every finished transient is recorded in DIR/shol.sqlite (optim/recorder.hpp)
+// as soon as it ends. SIGINT or SIGTERM stops the sweep: no new transient
+// starts, those running finish (and are recorded), every output is written
+// marked incomplete, and the command exits 130 (SIGINT) or 143 (SIGTERM);
+// `--resume` then reuses the recorded transients and continues. Without
+// --resume an existing DIR/shol.sqlite is refused (two runs never mix).
+// The hidden `--interrupt-after N` raises SIGINT after N finished transients:
+// a test hook that drives the real signal path deterministically.
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "analysis/shol.hpp"
 #include "cli/app.hpp"
@@ -20,6 +37,7 @@
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/process.hpp"
+#include "optim/recorder.hpp"
 
 namespace bladesail::cli {
 
@@ -27,13 +45,150 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// ------------------------------------------------------------ interruption
+
+/// What the signal handler sets. The one process-wide state of the program,
+/// the documented exception to "no globals": a signal handler can reach
+/// nothing else. Lock-free atomics (async-signal-safe), constant-initialized
+/// (no initialization guard runs in the handler). The sweep reads it only
+/// through the token passed in SholSearch::cancel.
+struct Interruption {
+  std::atomic<bool> requested{false};
+  std::atomic<int> signal{0};
+};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
+Interruption& interruption() {
+  static Interruption state;
+  return state;
+}
+
+void on_interrupt(int sig) {
+  interruption().signal.store(sig);
+  interruption().requested.store(true);
+  static const char note[] =
+      "\nbladesail shol: interrupted: letting the running transients finish (they are "
+      "recorded); interrupt again to stop at once\n";
+  if (write(STDERR_FILENO, note, sizeof note - 1) < 0) {
+    // Nothing to do: the note is a courtesy.
+  }
+}
+
+/// Installs on_interrupt for SIGINT and SIGTERM for its lifetime (restoring
+/// the previous handlers), except for a signal the process was started
+/// ignoring (nohup, a background job): it stays ignored. SA_RESETHAND: a
+/// second signal takes the default action and ends the process at once (the
+/// record is safe); SA_RESTART: system calls of other threads are not cut.
+class InterruptHandlers {
+ public:
+  InterruptHandlers() {
+    interruption().requested.store(false);
+    interruption().signal.store(0);
+    struct sigaction sa {};
+    sa.sa_handler = on_interrupt;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND | SA_RESTART;
+    for (std::size_t i = 0; i < 2; ++i) {
+      sigaction(kSignals[i], nullptr, &old_[i]);
+      installed_[i] = old_[i].sa_handler != SIG_IGN;
+      if (installed_[i]) sigaction(kSignals[i], &sa, nullptr);
+    }
+  }
+  ~InterruptHandlers() {
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (installed_[i]) sigaction(kSignals[i], &old_[i], nullptr);
+    }
+  }
+  InterruptHandlers(const InterruptHandlers&) = delete;
+  InterruptHandlers& operator=(const InterruptHandlers&) = delete;
+
+  const std::atomic<bool>* token() const { return &interruption().requested; }
+  int signal() const { return interruption().signal.load(); }
+
+ private:
+  static constexpr int kSignals[2] = {SIGINT, SIGTERM};
+  struct sigaction old_[2]{};
+  bool installed_[2] = {false, false};
+};
+
+/// The exit status of a command stopped by `sig`: 128 + the signal number,
+/// what a shell reports (130 for SIGINT, 143 for SIGTERM).
+int interrupted_exit_code(int sig) { return 128 + (sig == SIGTERM ? SIGTERM : SIGINT); }
+
+// ------------------------------------------------------------ the record
+
+/// `arg` as a reader can paste it into a shell: single-quoted unless plain.
+std::string shell_word(const std::string& arg) {
+  const bool plain = !arg.empty() && arg.find_first_not_of(
+                                         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                         "0123456789_./-+,:=@%") == std::string::npos;
+  if (plain) return arg;
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string resume_command(const std::string& file, const fs::path& out) {
+  return "bladesail shol " + shell_word(file) + " --out " + shell_word(out.string()) + " --resume";
+}
+
+/// The evaluator through the record: a transient recorded under the same key
+/// is reused, any other is computed and recorded as soon as it finishes.
+analysis::CaseEvaluator recorded_evaluator(const analysis::SholProblem& p,
+                                           optim::EvaluationRecorder& record) {
+  return [&p, &record](const analysis::SholCase& c) {
+    const std::string key = optim::evaluation_key(p.transient_inputs(c));
+    if (const std::optional<optim::RecordedEvaluation> e = record.lookup(key)) {
+      analysis::CaseMeasures m;
+      try {
+        m = analysis::measures_from_json(e->payload);
+      } catch (const ComputationError& error) {
+        throw OutputError(record.file().string() + ": the transient recorded under " + key +
+                          " cannot be read (" + error.what() +
+                          "); move the file away to start over");
+      }
+      m.reused = true;
+      return m;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    analysis::CaseMeasures m = p.evaluate(c);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    record.record({key,
+                   m.ok ? optim::EvaluationStatus::kCompleted : optim::EvaluationStatus::kFailed,
+                   m.ok ? "" : m.failure, analysis::measures_json(m), seconds});
+    return m;
+  };
+}
+
+/// Refuses to mix two runs: an existing record needs --resume.
+void check_record(const fs::path& record, bool resume, std::ostream& err) {
+  std::error_code ec;
+  const bool exists = fs::exists(fs::symlink_status(record, ec));
+  if (exists && !resume) {
+    throw InputError(record.string(), "",
+                     "holds the transients of an earlier sweep in this folder: pass --resume to "
+                     "continue it (transients of the same inputs are reused, others computed), "
+                     "or choose another --out folder");
+  }
+  if (!exists && resume) {
+    err << "bladesail shol: --resume: nothing recorded in " << record.string()
+        << " yet: starting the sweep\n";
+  }
+}
+
+// ------------------------------------------------------------ outputs
+
 void write_results(const analysis::SholProblem& p, const analysis::SholResult& r,
-                   const fs::path& out) {
+                   const fs::path& out, const std::string& resume) {
   // shol.json last: it says whether the folder holds a complete sweep.
-  analysis::write_shol_csv(r, out / "shol.csv");
-  analysis::write_shol_envelope_csv(r, out / "shol_envelope.csv");
-  analysis::write_shol_points_csv(r, out / "shol_points.csv");
-  write_file_atomic(out / "shol.json", analysis::shol_json(p, r).dump(1) + "\n");
+  analysis::write_shol_csv(r, out / "shol.csv", resume);
+  analysis::write_shol_envelope_csv(r, out / "shol_envelope.csv", resume);
+  analysis::write_shol_points_csv(r, out / "shol_points.csv", resume);
+  nlohmann::json doc = analysis::shol_json(p, r);
+  doc["record"] = "shol.sqlite";
+  if (!r.complete) doc["resume_command"] = resume;
+  write_file_atomic(out / "shol.json", doc.dump(1) + "\n");
 }
 
 /// "shol_compare_K.csv" for a number K: an overlay written by an earlier run.
@@ -79,13 +234,15 @@ bool draw(const fs::path& out, std::ostream& err) {
 }
 
 /// Writes the overlays and DIR/shol.gp, then draws DIR/shol.svg.
-bool plot(const analysis::SholProblem& p, const std::vector<analysis::PlotOverlay>& overlays,
-          const fs::path& out, std::ostream& err) {
+bool plot(const analysis::SholProblem& p, const analysis::SholResult& r,
+          const std::vector<analysis::PlotOverlay>& overlays, const fs::path& out,
+          std::ostream& err) {
   for (std::size_t k = 0; k < overlays.size(); ++k) {
     analysis::write_overlay_csv(overlays[k], out / analysis::overlay_file_name(k));
   }
+  const std::string title = r.complete ? p.name : p.name + " (incomplete)";
   write_file_atomic(out / "shol.gp",
-                    analysis::shol_gnuplot_script(p.name, p.search.max_speed_kt, overlays));
+                    analysis::shol_gnuplot_script(title, p.search.max_speed_kt, overlays));
   return draw(out, err);
 }
 
@@ -100,8 +257,9 @@ void print_summary(const analysis::SholProblem& p, const analysis::SholResult& r
     os << "  " << std::setw(5) << d.direction_deg << " deg: " << std::setw(5) << d.limit_kt
        << " kt  (" << d.governing << ")\n";
   }
-  os << "  " << r.transients << " transients (" << r.failed_transients << " failed), " << r.passes
-     << " passes, " << std::setprecision(1) << r.wall_time_s << " s\n"
+  os << "  " << r.transients << " transients (" << r.failed_transients << " failed, "
+     << r.reused_transients << " reused from the record), " << r.passes << " passes, "
+     << std::setprecision(1) << r.wall_time_s << " s" << (r.complete ? "" : " (incomplete)") << "\n"
      << "  results: " << (out / "shol.json").string() << ", " << (out / "shol.csv").string() << "\n"
      << "  plot: " << (out / "shol.svg").string() << (drawn ? "" : " (not drawn)") << " from "
      << (out / "shol.gp").string() << "\n";
@@ -123,6 +281,39 @@ void report_failures(const analysis::SholResult& r, std::ostream& err) {
   }
 }
 
+/// Runs the sweep through the record with SIGINT/SIGTERM handled; the signal
+/// that stopped it, or 0.
+struct Sweep {
+  analysis::SholResult result;
+  int signal = 0;
+};
+
+Sweep run_sweep(analysis::SholProblem& p, optim::EvaluationRecorder& record, const fs::path& out,
+                const std::string& resume, long interrupt_after, std::ostream& err) {
+  const bool tty = &err == &std::cerr && isatty(fileno(stderr));
+  long finished = 0;  // progress() is serialized by run_shol
+  const analysis::ProgressCallback progress = [&err, tty, &finished, interrupt_after](
+                                                  int done, int total, const std::string& pass) {
+    if (tty) {
+      err << "\rbladesail shol: " << pass << ": " << done << "/" << total << " transients"
+          << (done == total ? "\n" : "") << std::flush;
+    }
+    if (++finished == interrupt_after) std::raise(SIGINT);
+  };
+  const InterruptHandlers handlers;
+  p.search.cancel = handlers.token();
+  Sweep sweep;
+  sweep.result = analysis::run_shol(
+      p.search, p.criteria, recorded_evaluator(p, record),
+      [&p, &out, &resume](const analysis::SholResult& partial) {
+        write_results(p, partial, out, resume);
+      },
+      progress);
+  p.search.cancel = nullptr;
+  if (sweep.result.interrupted) sweep.signal = handlers.signal();
+  return sweep;
+}
+
 }  // namespace
 
 void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
@@ -131,6 +322,8 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
     bool json = false;
     int threads = 1;
     std::vector<std::string> compare;
+    bool resume = false;
+    long interrupt_after = 0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -142,6 +335,13 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
   cmd->add_option("--compare", o->compare,
                   "Other SHOL result folders whose envelopes are overlaid on the plot")
       ->check(CLI::ExistingDirectory);
+  cmd->add_flag("--resume", o->resume,
+                "Continue an interrupted sweep in DIR: transients recorded in DIR/shol.sqlite "
+                "are reused, the rest computed");
+  cmd->add_option("--interrupt-after", o->interrupt_after,
+                  "Test hook: raise SIGINT after N finished transients")
+      ->check(CLI::PositiveNumber)
+      ->group("");  // hidden
   cmd->callback([&io, &action, o] {
     action = [&io, o] {
       analysis::SholProblem p = analysis::load_shol(o->file);
@@ -149,25 +349,40 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
       for (const std::string& w : p.warnings) io.err << "bladesail shol: warning: " << w << "\n";
       // Every input, and the output folder, checked before any computation.
       std::vector<analysis::PlotOverlay> overlays;
-      for (const std::string& c : o->compare) overlays.push_back(analysis::read_plot_overlay(c));
+      for (const std::string& c : o->compare) {
+        overlays.push_back(analysis::read_plot_overlay(c));
+        if (!overlays.back().complete) {
+          io.err << "bladesail shol: warning: --compare " << c
+                 << " holds an incomplete sweep (interrupted or still running): drawn as \""
+                 << overlays.back().label << "\"\n";
+        }
+      }
       const fs::path out = o->out;
+      const fs::path record_file = out / "shol.sqlite";
+      check_record(record_file, o->resume, io.err);
       prepare_output_dir(out, "--out");
       remove_stale_plot(out);
-      const bool tty = &io.err == &std::cerr && isatty(fileno(stderr));
-      const analysis::ProgressCallback progress = [&io, tty](int done, int total,
-                                                             const std::string& pass) {
-        if (!tty) return;
-        io.err << "\rbladesail shol: " << pass << ": " << done << "/" << total << " transients"
-               << (done == total ? "\n" : "") << std::flush;
-      };
-      const analysis::SholResult r = analysis::run_shol(
-          p.search, p.criteria, [&p](const analysis::SholCase& c) { return p.evaluate(c); },
-          [&p, &out](const analysis::SholResult& partial) { write_results(p, partial, out); },
-          progress);
-      write_results(p, r, out);
-      const bool drawn = plot(p, overlays, out, io.err);
+      optim::EvaluationRecorder record(record_file);
+      if (o->resume && record.size() > 0) {
+        io.err << "bladesail shol: resuming: " << record.size() << " transient(s) recorded in "
+               << record_file.string() << "\n";
+      }
+      const std::string resume = resume_command(o->file, out);
+      const Sweep sweep = run_sweep(p, record, out, resume, o->interrupt_after, io.err);
+      const analysis::SholResult& r = sweep.result;
+      write_results(p, r, out, resume);
+      const bool drawn = plot(p, r, overlays, out, io.err);
       print_summary(p, r, out, drawn, o->json, io.out);
       report_failures(r, io.err);
+      if (r.interrupted) {
+        const int code = interrupted_exit_code(sweep.signal);
+        io.err << "bladesail shol: exit " << code << ": interrupted by "
+               << (sweep.signal == SIGTERM ? "SIGTERM" : "SIGINT") << " after " << r.transients
+               << " transients; " << record.size() << " are recorded in " << record_file.string()
+               << " and every output in " << out.string()
+               << " is marked incomplete. Resume with:\n  " << resume << "\n";
+        return code;
+      }
       if (r.failed_transients > 0 && p.failure_policy == analysis::FailurePolicy::kFail) {
         io.err << "bladesail shol: exit 1: transients failed and \"failure_policy\" is "
                   "\"fail\" (the default); set it to \"report\" to accept them as unsafe "

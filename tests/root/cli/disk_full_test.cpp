@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
+#include "optim/recorder.hpp"
 #include "unit/cli/tiny_inputs.hpp"
 
 namespace bladesail::cli {
@@ -71,6 +73,33 @@ TEST_F(DiskFullTest, AWriteToAFullDiskExitsOneAndLeavesThePreviousResults) {
     const std::string name = e.path().filename().string();
     EXPECT_TRUE(name == "metrics.json" || name == "history.csv") << name;
   }
+}
+
+TEST_F(DiskFullTest, TheEvaluationRecorderOnAFullDiskThrowsAndKeepsItsRows) {
+  const fs::path file = dir_ / "disk" / "r.sqlite";
+  const std::string kept = optim::evaluation_key({{"kept", 1}});
+  {
+    optim::EvaluationRecorder r(file);
+    r.record({kept, optim::EvaluationStatus::kCompleted, "", {{"v", 1}}, 1.0});
+    fill_disk();
+    const std::string big(256 * 1024, 'p');  // needs pages the disk no longer has
+    try {
+      r.record({optim::evaluation_key({{"lost", 1}}),
+                optim::EvaluationStatus::kCompleted,
+                "",
+                {{"v", big}},
+                1.0});
+      FAIL() << "a row was written to a full disk";
+    } catch (const OutputError& e) {
+      EXPECT_NE(std::string(e.what()).find("full"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+    }
+  }
+  fs::remove(dir_ / "disk" / "filler");
+  optim::EvaluationRecorder again(file);
+  ASSERT_TRUE(again.lookup(kept));
+  EXPECT_EQ(again.lookup(kept)->payload["v"], 1);
+  EXPECT_EQ(again.size(), 1u);
 }
 
 }  // namespace
