@@ -255,7 +255,7 @@ void print_summary(const analysis::SholProblem& p, const analysis::SholResult& r
   os << p.name << "\n" << std::fixed << std::setprecision(1);
   for (const analysis::SholDirection& d : r.directions) {
     os << "  " << std::setw(5) << d.direction_deg << " deg: " << std::setw(5) << d.limit_kt
-       << " kt  (" << d.governing << ")\n";
+       << " kt  (" << (d.governing.empty() ? "not finished" : d.governing) << ")\n";
   }
   os << "  " << r.transients << " transients (" << r.failed_transients << " failed, "
      << r.reused_transients << " reused from the record), " << r.passes << " passes, "
