@@ -40,5 +40,5 @@ foreach(spec "rotor;data/rotors" "airfoil;data/airfoils" "case;studies/examples"
                    DEFINES FUZZ_KIND="${kind}" FUZZ_BASE="${base}")
 endforeach()
 
-# The gnuplot/HTML quoting functions (issue #12, "no shell") get a harness once
-# they exist; see docs/validation/fuzzing.md.
+# The gnuplot/HTML quoting functions (issue #12, "no shell").
+bladesail_fuzzer(fuzz_quoting fuzz_quoting.cpp LIBS bladesail_core)
