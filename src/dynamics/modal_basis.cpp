@@ -150,29 +150,24 @@ ModalSpace project(const structure::BladeModel& model, structure::ModeSet set,
   }
   // Coriolis: F_C(q, v) = B(q, v) + cone term L(v), B bilinear; at Ω = 1.
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.size());
-  s.coriolis_a.assign(static_cast<std::size_t>(m), Eigen::MatrixXd::Zero(m, m));
+  s.coriolis_a_stacked.resize(m, m * m);
   s.coriolis_b = Eigen::MatrixXd::Zero(m, m);
   s.coriolis_c.resize(m, m);
   for (Eigen::Index k = 0; k < m; ++k) {
     const Eigen::VectorXd lin = model.coriolis_force(zero, phi.col(k), 1.0);
     s.coriolis_c.col(k) = phi.transpose() * lin;
     for (Eigen::Index j = 0; j < m; ++j) {
-      s.coriolis_a[static_cast<std::size_t>(k)].col(j) =
+      s.coriolis_a_stacked.col(k * m + j) =
           phi.transpose() * (model.coriolis_force(phi.col(j), phi.col(k), 1.0) - lin);
     }
     if (offset)
       s.coriolis_b.col(k) = phi.transpose() * (model.coriolis_force(u, phi.col(k), 1.0) - lin);
   }
-  s.coriolis_a_stacked.resize(m, m * m);
-  for (Eigen::Index k = 0; k < m; ++k)
-    s.coriolis_a_stacked.middleCols(k * m, m) = s.coriolis_a[static_cast<std::size_t>(k)];
   const structure::RootDofs& root = model.root_dofs();
   if (root.flap_hinge) s.flap_hinge_row = phi.row(*root.flap_hinge).transpose();
   if (root.lag_hinge) s.lag_hinge_row = phi.row(*root.lag_hinge).transpose();
   s.sample_rows.resize(6, m);
   for (Eigen::Index k = 0; k < m; ++k) s.sample_rows.col(k) = sample_values(model, phi.col(k));
-  s.tip_flap_row = s.sample_rows.row(0).transpose();
-  s.tip_lag_row = s.sample_rows.row(1).transpose();
   s.modes = std::move(set);
   return s;
 }

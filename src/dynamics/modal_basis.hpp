@@ -43,15 +43,13 @@ struct ModalSpace {
   Eigen::MatrixXd station_loads;
   /// Coriolis force, bilinear in (q, q̇) and linear in Ω: at Ω = 1,
   /// Φᵀ F_C(Φp + β_s u, Φṗ) = Σ_k ṗ_k (A_k p + β_s b_k + c_k) (c: precone).
-  std::vector<Eigen::MatrixXd> coriolis_a;
-  /// [A_0 A_1 … A_{m−1}] (m × m²): Σ_k ṗ_k A_k p = A (ṗ ⊗ p) in one product.
+  /// The A_k side by side, [A_0 A_1 … A_{m−1}] (m × m²), so that
+  /// Σ_k ṗ_k A_k p = A (ṗ ⊗ p) is one product.
   Eigen::MatrixXd coriolis_a_stacked;
   Eigen::MatrixXd coriolis_b, coriolis_c;  ///< Columns b_k, c_k.
   /// The rows of the mode shapes at the flap and lag hinge dofs, contiguous
   /// (hinge angle = row · p); empty without that hinge.
   Eigen::VectorXd flap_hinge_row, lag_hinge_row;
-  /// Tip flap and lag displacement per unit p (the accuracy measure's rows).
-  Eigen::VectorXd tip_flap_row, tip_lag_row;
   /// The observed quantities per unit p (sample_values): the tip's w, v, φ
   /// and the root element's flap, lag and torsion moments.
   Eigen::Matrix<double, 6, Eigen::Dynamic> sample_rows;

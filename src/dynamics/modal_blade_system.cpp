@@ -314,8 +314,10 @@ double ModalBladeSystem::max_frequency(const MotionState& s) const {
 double ModalBladeSystem::displacement_error(const Eigen::VectorXd& dp) const {
   // BladeModel::deflection_measure of Φ dp, from the projected rows.
   const ModalSpace& sp = space();
-  double m = std::max(std::abs(sp.tip_flap_row.dot(dp)), std::abs(sp.tip_lag_row.dot(dp))) /
-             case_.model.radius_m();
+  // Rows 0 and 1 of sample_rows are the tip's flap and lag displacement.
+  double m =
+      std::max(std::abs(sp.sample_rows.row(0).dot(dp)), std::abs(sp.sample_rows.row(1).dot(dp))) /
+      case_.model.radius_m();
   if (sp.flap_hinge_row.size() > 0) m = std::max(m, std::abs(sp.flap_hinge_row.dot(dp)));
   if (sp.lag_hinge_row.size() > 0) m = std::max(m, std::abs(sp.lag_hinge_row.dot(dp)));
   return m;
