@@ -29,20 +29,17 @@ const char* termination_name(DriverTermination t) {
   return "unknown";
 }
 
+bool better_point(const PointValue& candidate, const PointValue& incumbent) {
+  if (!candidate.ok) return false;
+  if (!incumbent.ok) return true;
+  const bool f_new = candidate.feasible(), f_old = incumbent.feasible();
+  if (f_new != f_old) return f_new;
+  if (f_new) return candidate.objective() < incumbent.objective();
+  return candidate.max_violation() < incumbent.max_violation();
+}
+
 void BestPoint::offer(const std::vector<double>& z, const PointValue& v) {
-  if (!v.ok) return;
-  bool better = !z_;
-  if (!better) {
-    const bool f_new = v.feasible(), f_old = value_.feasible();
-    if (f_new != f_old) {
-      better = f_new;
-    } else if (f_new) {
-      better = v.objective() < value_.objective();
-    } else {
-      better = v.max_violation() < value_.max_violation();
-    }
-  }
-  if (better) {
+  if (v.ok && (!z_ || better_point(v, value_))) {
     z_ = z;
     value_ = v;
   }

@@ -107,6 +107,10 @@ struct DriverResult {
   long evaluations = 0;  ///< Design points passed to evaluate().
 };
 
+/// True when `candidate` is better than `incumbent` by the order of
+/// DriverResult (a point that is not ok is never better).
+bool better_point(const PointValue& candidate, const PointValue& incumbent);
+
 /// Keeps the best of the points offered (the order of DriverResult).
 class BestPoint {
  public:

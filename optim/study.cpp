@@ -88,6 +88,18 @@ json rebased_block(const Study& study, const std::string& pointer) {
   return block;
 }
 
+}  // namespace
+
+json with_absolute_paths(json doc, Document document, const fs::path& dir) {
+  for_each_path(doc, schema_of(document), [&](json& p) {
+    const fs::path path = p.get<std::string>();
+    if (path.is_relative()) p = absolute_normal(dir / path).string();
+  });
+  return doc;
+}
+
+namespace {
+
 // ------------------------------------------------------------ reading the study
 
 DesignVariable read_variable(const json& v) {

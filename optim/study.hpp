@@ -152,6 +152,12 @@ struct DesignPoint {
 /// names the variables that write into the offending part of the document.
 DesignPoint patch(const Study& study, const std::vector<double>& x);
 
+/// `doc`, a document of `document`'s kind (rotor or case), with every
+/// relative path in it made absolute against `dir` (for the ready-to-run
+/// files a study writes beside its results).
+nlohmann::json with_absolute_paths(nlohmann::json doc, Document document,
+                                   const std::filesystem::path& dir);
+
 /// z_i = (x_i − lower_i) / scale_i: what a driver sees. Both throw
 /// std::invalid_argument if the vector's size is not the number of variables.
 std::vector<double> scaled(const Study& study, const std::vector<double>& x);

@@ -34,6 +34,7 @@
 #include "analysis/shol.hpp"
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "cli/long_run.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/process.hpp"
@@ -44,89 +45,6 @@ namespace bladesail::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// ------------------------------------------------------------ interruption
-
-/// What the signal handler sets. The one process-wide state of the program,
-/// the documented exception to "no globals": a signal handler can reach
-/// nothing else. Lock-free atomics (async-signal-safe), constant-initialized
-/// (no initialization guard runs in the handler). The sweep reads it only
-/// through the token passed in SholSearch::cancel.
-struct Interruption {
-  std::atomic<bool> requested{false};
-  std::atomic<int> signal{0};
-};
-static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
-
-Interruption& interruption() {
-  static Interruption state;
-  return state;
-}
-
-void on_interrupt(int sig) {
-  interruption().signal.store(sig);
-  interruption().requested.store(true);
-  static const char note[] =
-      "\nbladesail shol: interrupted: letting the running transients finish (they are "
-      "recorded); interrupt again to stop at once\n";
-  if (write(STDERR_FILENO, note, sizeof note - 1) < 0) {
-    // Nothing to do: the note is a courtesy.
-  }
-}
-
-/// Installs on_interrupt for SIGINT and SIGTERM for its lifetime (restoring
-/// the previous handlers), except for a signal the process was started
-/// ignoring (nohup, a background job): it stays ignored. SA_RESETHAND: a
-/// second signal takes the default action and ends the process at once (the
-/// record is safe); SA_RESTART: system calls of other threads are not cut.
-class InterruptHandlers {
- public:
-  InterruptHandlers() {
-    interruption().requested.store(false);
-    interruption().signal.store(0);
-    struct sigaction sa {};
-    sa.sa_handler = on_interrupt;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND | SA_RESTART;
-    for (std::size_t i = 0; i < 2; ++i) {
-      sigaction(kSignals[i], nullptr, &old_[i]);
-      installed_[i] = old_[i].sa_handler != SIG_IGN;
-      if (installed_[i]) sigaction(kSignals[i], &sa, nullptr);
-    }
-  }
-  ~InterruptHandlers() {
-    for (std::size_t i = 0; i < 2; ++i) {
-      if (installed_[i]) sigaction(kSignals[i], &old_[i], nullptr);
-    }
-  }
-  InterruptHandlers(const InterruptHandlers&) = delete;
-  InterruptHandlers& operator=(const InterruptHandlers&) = delete;
-
-  const std::atomic<bool>* token() const { return &interruption().requested; }
-  int signal() const { return interruption().signal.load(); }
-
- private:
-  static constexpr int kSignals[2] = {SIGINT, SIGTERM};
-  struct sigaction old_[2]{};
-  bool installed_[2] = {false, false};
-};
-
-/// The exit status of a command stopped by `sig`: 128 + the signal number,
-/// what a shell reports (130 for SIGINT, 143 for SIGTERM).
-int interrupted_exit_code(int sig) { return 128 + (sig == SIGTERM ? SIGTERM : SIGINT); }
-
-// ------------------------------------------------------------ the record
-
-/// `arg` as a reader can paste it into a shell: single-quoted unless plain.
-std::string shell_word(const std::string& arg) {
-  const bool plain = !arg.empty() && arg.find_first_not_of(
-                                         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                         "0123456789_./-+,:=@%") == std::string::npos;
-  if (plain) return arg;
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 std::string resume_command(const std::string& file, const fs::path& out) {
   return "bladesail shol " + shell_word(file) + " --out " + shell_word(out.string()) + " --resume";
@@ -159,22 +77,6 @@ analysis::CaseEvaluator recorded_evaluator(const analysis::SholProblem& p,
                    m.ok ? "" : m.failure, analysis::measures_json(m), seconds});
     return m;
   };
-}
-
-/// Refuses to mix two runs: an existing record needs --resume.
-void check_record(const fs::path& record, bool resume, std::ostream& err) {
-  std::error_code ec;
-  const bool exists = fs::exists(fs::symlink_status(record, ec));
-  if (exists && !resume) {
-    throw InputError(record.string(), "",
-                     "holds the transients of an earlier sweep in this folder: pass --resume to "
-                     "continue it (transients of the same inputs are reused, others computed), "
-                     "or choose another --out folder");
-  }
-  if (!exists && resume) {
-    err << "bladesail shol: --resume: nothing recorded in " << record.string()
-        << " yet: starting the sweep\n";
-  }
 }
 
 // ------------------------------------------------------------ outputs
@@ -218,21 +120,6 @@ void remove_stale_plot(const fs::path& out) {
   }
 }
 
-/// Draws DIR/shol.svg with gnuplot (no shell: argument vector, DIR as working
-/// directory); false, with a note on err and no shol.svg left, if it cannot.
-bool draw(const fs::path& out, std::ostream& err) {
-  const ProcessResult r = run_process({"gnuplot", {"shol.gp"}, out, {}, "shol_gnuplot.log"});
-  std::error_code ec;
-  const bool log_empty = fs::file_size(out / "shol_gnuplot.log", ec) == 0 && !ec;
-  if (log_empty) fs::remove(out / "shol_gnuplot.log", ec);
-  if (r.succeeded()) return true;
-  fs::remove(out / "shol.svg", ec);  // a partial plot is no plot
-  err << "bladesail shol: gnuplot could not draw the plot: " << r.describe();
-  if (!log_empty) err << " (see " << (out / "shol_gnuplot.log").string() << ")";
-  err << "; install gnuplot-nox, then run `gnuplot shol.gp` in " << out.string() << "\n";
-  return false;
-}
-
 /// Writes the overlays and DIR/shol.gp, then draws DIR/shol.svg.
 bool plot(const analysis::SholProblem& p, const analysis::SholResult& r,
           const std::vector<analysis::PlotOverlay>& overlays, const fs::path& out,
@@ -243,7 +130,7 @@ bool plot(const analysis::SholProblem& p, const analysis::SholResult& r,
   const std::string title = r.complete ? p.name : p.name + " (incomplete)";
   write_file_atomic(out / "shol.gp",
                     analysis::shol_gnuplot_script(title, p.search.max_speed_kt, overlays));
-  return draw(out, err);
+  return draw_plot(out, "shol.gp", "shol.svg", "shol", err);
 }
 
 void print_summary(const analysis::SholProblem& p, const analysis::SholResult& r,
@@ -359,7 +246,7 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
       }
       const fs::path out = o->out;
       const fs::path record_file = out / "shol.sqlite";
-      check_record(record_file, o->resume, io.err);
+      check_record(record_file, o->resume, "shol", "sweep", io.err);
       prepare_output_dir(out, "--out");
       remove_stale_plot(out);
       optim::EvaluationRecorder record(record_file);

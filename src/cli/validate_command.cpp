@@ -52,7 +52,6 @@ void add_planned_commands(CLI::App& app, const Streams& io, Action& action) {
     const char* issue;
   };
   static constexpr Planned kPlanned[] = {
-      {"study", "Optimization, Pareto or design-of-experiments study", "a later issue"},
       {"regress", "Re-run regression studies and compare to baselines", "a later issue"},
       {"report", "HTML report with plots from any of the above", "a later issue"},
   };

@@ -1,7 +1,8 @@
 // The one way any text from an input (a SHOL name, a label, a path) reaches
 // a script or a document another program interprets. Gnuplot executes
 // backquotes, macros and new lines in its script text, and HTML interprets
-// markup: names are data, never code.
+// markup, and a CSV reader splits at commas and new lines: names are data,
+// never code or structure.
 #pragma once
 
 #include <string>
@@ -19,5 +20,10 @@ std::string gnuplot_quote(std::string_view text);
 /// attribute values: & < > " ' as character references; control characters
 /// other than tab, line feed and carriage return (invalid in HTML) removed.
 std::string html_escape(std::string_view text);
+
+/// `text` as one CSV field (RFC 4180): unchanged when it holds no comma,
+/// double quote, carriage return or line feed and does not begin or end with
+/// a space; otherwise enclosed in double quotes with every " doubled.
+std::string csv_field(std::string_view text);
 
 }  // namespace bladesail

@@ -217,7 +217,7 @@ TEST_F(OutputTest, APlotThatCannotBeDrawnLeavesNoOldPlot) {
     r = run_cli({"shol", shol.string(), "--out", out.string()});
   }
   EXPECT_EQ(r.code, kExitOk) << r.err;
-  EXPECT_NE(r.err.find("gnuplot could not draw the plot"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gnuplot could not draw shol.svg"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("(not drawn)"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out / "shol.svg"));
   EXPECT_FALSE(fs::exists(out / "shol_gnuplot.log"));

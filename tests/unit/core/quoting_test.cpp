@@ -25,5 +25,14 @@ TEST(HtmlEscape, MarkupCharactersBecomeReferencesControlCharactersGo) {
   EXPECT_EQ(html_escape("30\xc2\xb0 `x` $(y)"), "30\xc2\xb0 `x` $(y)");
 }
 
+TEST(CsvField, QuotedExactlyWhenAReaderWouldSplitOrTrimIt) {
+  EXPECT_EQ(csv_field("wind=40kt/from=300deg"), "wind=40kt/from=300deg");
+  EXPECT_EQ(csv_field(""), "");
+  EXPECT_EQ(csv_field("a,b"), "\"a,b\"");
+  EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(csv_field(" padded "), "\" padded \"");
+}
+
 }  // namespace
 }  // namespace bladesail

@@ -1,0 +1,112 @@
+#include "cli/long_run.hpp"
+
+#include <unistd.h>
+
+#include <ostream>
+
+#include "core/error.hpp"
+#include "core/process.hpp"
+
+namespace bladesail::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// What the signal handler sets. The one process-wide state of the program,
+/// the documented exception to "no globals": a signal handler can reach
+/// nothing else. Lock-free atomics (async-signal-safe), constant-initialized
+/// (no initialization guard runs in the handler). Long runs read it only
+/// through the token they are given.
+struct Interruption {
+  std::atomic<bool> requested{false};
+  std::atomic<int> signal{0};
+};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
+Interruption& interruption() {
+  static Interruption state;
+  return state;
+}
+
+void on_interrupt(int sig) {
+  interruption().signal.store(sig);
+  interruption().requested.store(true);
+  static const char note[] =
+      "\nbladesail: interrupted: letting the running transients finish (they are "
+      "recorded); interrupt again to stop at once\n";
+  if (write(STDERR_FILENO, note, sizeof note - 1) < 0) {
+    // Nothing to do: the note is a courtesy.
+  }
+}
+
+}  // namespace
+
+InterruptHandlers::InterruptHandlers() {
+  interruption().requested.store(false);
+  interruption().signal.store(0);
+  struct sigaction sa {};
+  sa.sa_handler = on_interrupt;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND | SA_RESTART;
+  for (std::size_t i = 0; i < 2; ++i) {
+    sigaction(kSignals[i], nullptr, &old_[i]);
+    installed_[i] = old_[i].sa_handler != SIG_IGN;
+    if (installed_[i]) sigaction(kSignals[i], &sa, nullptr);
+  }
+}
+
+InterruptHandlers::~InterruptHandlers() {
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (installed_[i]) sigaction(kSignals[i], &old_[i], nullptr);
+  }
+}
+
+const std::atomic<bool>* InterruptHandlers::token() const { return &interruption().requested; }
+int InterruptHandlers::signal() const { return interruption().signal.load(); }
+
+int interrupted_exit_code(int sig) { return 128 + (sig == SIGTERM ? SIGTERM : SIGINT); }
+
+std::string shell_word(const std::string& arg) {
+  const bool plain = !arg.empty() && arg.find_first_not_of(
+                                         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                         "0123456789_./-+,:=@%") == std::string::npos;
+  if (plain) return arg;
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+void check_record(const fs::path& record, bool resume, const std::string& command,
+                  const std::string& what, std::ostream& err) {
+  std::error_code ec;
+  const bool exists = fs::exists(fs::symlink_status(record, ec));
+  if (exists && !resume) {
+    throw InputError(record.string(), "",
+                     "holds the evaluations of an earlier " + what +
+                         " in this folder: pass --resume to continue it (evaluations of the "
+                         "same inputs are reused, others computed), or choose another --out "
+                         "folder");
+  }
+  if (!exists && resume) {
+    err << "bladesail " << command << ": --resume: nothing recorded in " << record.string()
+        << " yet: starting the " << what << "\n";
+  }
+}
+
+bool draw_plot(const fs::path& dir, const std::string& script, const std::string& svg,
+               const std::string& command, std::ostream& err) {
+  const std::string log = fs::path(script).stem().string() + "_gnuplot.log";
+  const ProcessResult r = run_process({"gnuplot", {script}, dir, {}, log});
+  std::error_code ec;
+  const bool log_empty = fs::file_size(dir / log, ec) == 0 && !ec;
+  if (log_empty) fs::remove(dir / log, ec);
+  if (r.succeeded()) return true;
+  fs::remove(dir / svg, ec);  // a partial plot is no plot
+  err << "bladesail " << command << ": gnuplot could not draw " << svg << ": " << r.describe();
+  if (!log_empty) err << " (see " << (dir / log).string() << ")";
+  err << "; install gnuplot-nox, then run `gnuplot " << script << "` in " << dir.string() << "\n";
+  return false;
+}
+
+}  // namespace bladesail::cli

@@ -1,0 +1,208 @@
+// `bladesail study STUDY.json --out DIR [--resume [--force]] [--threads N]
+// [--json]`: runs a design study (optim/solve.hpp) and writes its outputs
+// (optim/study_outputs.hpp) in DIR: optimum.json, optimum_rotor.json,
+// optimum_case.json, history.csv, cases.csv, summary.txt, the gnuplot
+// scripts and, where gnuplot is present, convergence.svg and cases.svg.
+//
+// Every case evaluation is recorded in DIR/study.sqlite as it finishes, and
+// DIR/study_definition.json holds the completed study it belongs to. Without
+// --resume an existing record is refused; with it, recorded evaluations are
+// reused and the driver replays to where it stopped (deterministic drivers,
+// seeded random numbers), so a study killed at any moment (even SIGKILL)
+// resumes to the same answer. A resume whose study file (as completed) or
+// program version differs from the record's is refused unless --force (then
+// the evaluations whose inputs match are still reused: a record never
+// matches inputs it was not made for).
+//
+// SIGINT/SIGTERM: no new transient starts, running ones finish and are
+// recorded, the outputs are written marked incomplete, exit 130/143.
+// Exit 0: the driver converged, finished its design, or spent its budget
+// with a feasible best design; 1: a failure (failure policy abort, solver
+// failure, no feasible design); 2: bad input (an invalid design point
+// included). The hidden --interrupt-after N raises SIGINT after N finished
+// case evaluations (a test hook).
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <ostream>
+#include <sstream>
+#include <string>
+
+#include "cli/app.hpp"
+#include "cli/commands.hpp"
+#include "cli/long_run.hpp"
+#include "core/content_hash.hpp"
+#include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/output_file.hpp"
+#include "core/version.hpp"
+#include "optim/solve.hpp"
+#include "optim/study_outputs.hpp"
+
+namespace bladesail::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Options {
+  std::string file, out;
+  bool json = false, resume = false, force = false;
+  int threads = 1;
+  long interrupt_after = 0;
+};
+
+std::string resume_command(const Options& o) {
+  return "bladesail study " + shell_word(o.file) + " --out " + shell_word(o.out) + " --resume";
+}
+
+/// What DIR/study_definition.json holds: the study as completed and the program version.
+json definition_of(const optim::Study& study) {
+  return {{"bladesail_version", program_version()},
+          {"study_file", fs::absolute(study.file).lexically_normal().string()},
+          {"study_hash", content_hash(study.document.dump())},
+          {"study", study.document}};
+}
+
+/// Checks a resume against the definition recorded in DIR, then writes ours.
+void check_definition(const optim::Study& study, const Options& o, std::ostream& err) {
+  const fs::path file = fs::path(o.out) / "study_definition.json";
+  const json ours = definition_of(study);
+  std::error_code ec;
+  if (o.resume && fs::exists(file, ec)) {
+    const json theirs = read_json_input(file).value;
+    std::string differs;
+    if (theirs.value("bladesail_version", "") != ours["bladesail_version"]) {
+      differs = "it was made by bladesail " + theirs.value("bladesail_version", "?") +
+                ", this is " + program_version();
+    } else if (theirs.value("study_hash", "") != ours["study_hash"]) {
+      differs = "the study file has changed since (" + theirs.value("study_file", "?") + ")";
+    }
+    if (!differs.empty() && !o.force) {
+      throw InputError(file.string(), "",
+                       "the record in this folder belongs to another study: " + differs +
+                           "; pass --force to resume anyway (evaluations of identical inputs "
+                           "are reused, others computed), or choose another --out folder");
+    }
+    if (!differs.empty()) err << "bladesail study: --force: " << differs << "\n";
+  }
+  write_file_atomic(file, ours.dump(1) + "\n");
+}
+
+/// The progress line on a terminal: design points, case evaluations, best, elapsed, ETA.
+std::function<void(const optim::StudyProgress&)> progress_line(std::ostream& err, bool tty,
+                                                               long interrupt_after) {
+  auto finished = std::make_shared<long>(0);
+  return [&err, tty, interrupt_after, finished](const optim::StudyProgress& p) {
+    if (tty) {
+      std::ostringstream line;
+      line << "\rbladesail study: design point " << p.points + 1 << "/" << p.max_points
+           << ", cases " << p.pairs_done << "/" << p.pairs << ", best "
+           << (p.best ? std::to_string(*p.best) : std::string("-")) << ", " << std::fixed
+           << std::setprecision(0) << p.elapsed_s << " s";
+      if (p.points > 0) {
+        const double per_point = p.elapsed_s / static_cast<double>(p.points);
+        line << ", at most " << per_point * static_cast<double>(p.max_points - p.points)
+             << " s left";
+      }
+      err << line.str() << "   " << std::flush;
+    }
+    if (++*finished == interrupt_after) std::raise(SIGINT);
+  };
+}
+
+int exit_code(const optim::StudySummary& s) {
+  if (s.success()) return kExitOk;
+  const bool invalid = !s.history.empty() && s.termination ==
+                                                 optim::DriverTermination::kEvaluationFailed &&
+                       s.history.back().invalid_design;
+  return invalid ? kExitBadInput : kExitFailed;
+}
+
+void print_outcome(const optim::Study& study, const optim::StudySummary& s, const fs::path& out,
+                   bool drawn, std::ostream& os, std::ostream& err) {
+  os << study.name << "\n  " << s.one_line(study) << "\n"
+     << "  results: " << (out / "optimum.json").string() << ", "
+     << (out / "summary.txt").string() << ", " << (out / "history.csv").string() << "\n"
+     << "  plots: " << (out / "convergence.svg").string() << ", "
+     << (out / "cases.svg").string() << (drawn ? "" : " (not drawn)") << "\n";
+  if (s.success()) return;
+  err << "bladesail study: exit " << exit_code(s) << ": " << optim::termination_name(s.termination)
+      << (s.message.empty() ? "" : ": " + s.message);
+  if (s.best && !s.values[*s.best].feasible()) err << " (no feasible design found)";
+  err << "\n";
+}
+
+int run_study(const Options& o, const Streams& io) {
+  const optim::Study study = optim::load_study(o.file);
+  const fs::path out = o.out;
+  const fs::path record = out / "study.sqlite";
+  check_record(record, o.resume, "study", "study", io.err);
+  prepare_output_dir(out, "--out");
+  check_definition(study, o, io.err);
+  for (const char* stale : {"convergence.svg", "cases.svg", "convergence_gnuplot.log",
+                            "cases_gnuplot.log"}) {
+    std::error_code ec;
+    fs::remove(out / stale, ec);
+  }
+  const InterruptHandlers handlers;
+  optim::StudyOptions options;
+  options.threads = o.threads;
+  options.record = record;
+  options.cancel = handlers.token();
+  const bool tty = &io.err == &std::cerr && isatty(fileno(stderr)) && !o.json;
+  if (tty || o.interrupt_after > 0) options.progress = progress_line(io.err, tty, o.interrupt_after);
+  const optim::StudySummary s = optim::solve(study, options);
+  if (tty) io.err << "\n";
+  const bool interrupted = s.termination == optim::DriverTermination::kInterrupted;
+  const std::string note =
+      interrupted ? "INCOMPLETE: interrupted; resume with " + resume_command(o) : "";
+  optim::write_study_outputs(study, s, out, note);
+  const bool drawn = s.best && draw_plot(out, "convergence.gp", "convergence.svg", "study", io.err) &&
+                     draw_plot(out, "cases.gp", "cases.svg", "study", io.err);
+  if (o.json) {
+    io.out << optim::optimum_json(study, s).dump(2) << "\n";
+  } else {
+    print_outcome(study, s, out, drawn, io.out, io.err);
+  }
+  if (interrupted) {
+    const int code = interrupted_exit_code(handlers.signal());
+    io.err << "bladesail study: exit " << code << ": interrupted after " << s.history.size()
+           << " design points; every finished case evaluation is recorded in " << record.string()
+           << ". Resume with:\n  " << resume_command(o) << "\n";
+    return code;
+  }
+  return exit_code(s);
+}
+
+}  // namespace
+
+void add_study_command(CLI::App& app, const Streams& io, Action& action) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "study", "Design study (optimization or design of experiments): DIR/optimum.json, "
+               "history.csv, summary.txt, plots");
+  cmd->add_option("study", o->file, "Study file (kind \"study\")")->required();
+  cmd->add_option("--out", o->out, "Output folder (created if missing)")->required();
+  cmd->add_flag("--json", o->json, "Print optimum.json on stdout");
+  cmd->add_option("--threads", o->threads, "Transients run in parallel")->check(CLI::Range(1, 256));
+  cmd->add_flag("--resume", o->resume,
+                "Continue the study recorded in DIR/study.sqlite: recorded evaluations are "
+                "reused, the rest computed");
+  cmd->add_flag("--force", o->force,
+                "With --resume: accept a record made by another version or study file");
+  cmd->add_option("--interrupt-after", o->interrupt_after,
+                  "Test hook: raise SIGINT after N finished case evaluations")
+      ->check(CLI::PositiveNumber)
+      ->group("");  // hidden
+  cmd->callback([&io, &action, o] { action = [&io, o] { return run_study(*o, io); }; });
+}
+
+}  // namespace bladesail::cli

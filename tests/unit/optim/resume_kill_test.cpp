@@ -1,0 +1,94 @@
+// A study killed with SIGKILL at arbitrary moments (between evaluations,
+// inside the recorder's transactions) and resumed each time reaches the
+// answer of an uninterrupted run, and the record holds exactly one row per
+// distinct evaluation. The study runs in a forked child so that the kill is
+// real; each ctest test is its own process, so no OpenMP thread pool exists
+// when it forks (the study runs on one thread).
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "analytic_runner.hpp"
+#include "optim/recorder.hpp"
+#include "optim/solve.hpp"
+
+namespace bladesail::optim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::optional<double> rosenbrock(const testing::AnalyticPoint& p) {
+  // A run takes about a millisecond, like a (very) short transient.
+  std::this_thread::sleep_for(std::chrono::microseconds(800));
+  const double a = p.u - 2.0, b = p.v - 2.0;
+  return (1.0 - a) * (1.0 - a) + 100.0 * (b - a * a) * (b - a * a);
+}
+
+TEST(ResumeAfterSigkill, SameOptimumAndOneRowPerDistinctEvaluation) {
+  const fs::path dir = fs::temp_directory_path() / "bladesail_resume_kill";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  json doc = testing::analytic_study({{"algorithm", "nlopt_cobyla"},
+                                      {"max_evaluations", 120},
+                                      {"ftol_rel", 1e-12},
+                                      {"xtol_rel", 1e-9}},
+                                     "max", {{"initial_azimuths_deg", {0.0, 120.0}}});
+  std::ofstream(dir / "study.json") << doc.dump();
+  const Study study = load_study(dir / "study.json");
+
+  StudyOptions plain;
+  plain.runner = testing::analytic_runner(rosenbrock);
+  const StudySummary reference = solve(study, plain);
+  ASSERT_TRUE(reference.success()) << reference.message;
+  const std::size_t distinct = reference.history.size() * study.cases.size();
+
+  StudyOptions recorded = plain;
+  recorded.record = dir / "study.sqlite";
+  int kills = 0;
+  bool finished = false;
+  for (int attempt = 0; attempt < 60 && !finished; ++attempt) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const StudySummary s = solve(study, recorded);
+      _exit(s.success() ? 0 : 3);
+    }
+    // Kill after 5..47 ms (a fixed sequence: the test is repeatable).
+    std::this_thread::sleep_for(std::chrono::milliseconds(5 + (attempt * 17) % 43));
+    kill(child, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    if (WIFEXITED(status)) {
+      ASSERT_EQ(WEXITSTATUS(status), 0);
+      finished = true;
+    } else {
+      ASSERT_TRUE(WIFSIGNALED(status));
+      ++kills;
+    }
+  }
+  EXPECT_GE(kills, 3);
+
+  std::atomic<long> runs{0};
+  recorded.runner = testing::analytic_runner(rosenbrock, {}, &runs);
+  const StudySummary resumed = solve(study, recorded);
+  ASSERT_TRUE(resumed.success()) << resumed.message;
+  EXPECT_EQ(resumed.history.size(), reference.history.size());
+  EXPECT_EQ(resumed.history[*resumed.best].x, reference.history[*reference.best].x);
+  EXPECT_EQ(resumed.history[*resumed.best].objective, reference.history[*reference.best].objective);
+  EXPECT_EQ(resumed.statistics.case_runs + resumed.statistics.reused_runs,
+            static_cast<long>(distinct));
+  if (finished) EXPECT_EQ(runs.load(), 0);
+  EXPECT_EQ(EvaluationRecorder(dir / "study.sqlite").size(), distinct);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace bladesail::optim
