@@ -281,7 +281,7 @@ const std::vector<double>* Evaluations::jacobian_at(const std::vector<double>& z
   std::vector<double> steps;
   for (std::size_t k = 0; k < n; ++k) {
     std::vector<double> zk = z;
-    zk[k] += step(z, k);
+    zk[k] = std::clamp(zk[k] + step(z, k), p_.lower[k], p_.upper[k]);  // rounding never leaves
     const double dk = zk[k] - z[k];  // the step actually taken, after rounding
     if (dk == 0.0) continue;
     moved.push_back(k);
