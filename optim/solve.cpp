@@ -117,9 +117,9 @@ class Run {
       std::vector<PointEvaluation> done = evaluator_.evaluate(fresh);
       for (PointEvaluation& p : done) {
         memo_.emplace(p.x, s_.history.size());
-        s_.values.push_back(s_.constraint_limits.size() == study_.metric_constraints.size()
-                                ? driver_value(study_, p, s_.constraint_limits)
-                                : PointValue{});
+        // Before the baseline has set the limits, a placeholder (not ok).
+        s_.values.push_back(limits_ready_ ? driver_value(study_, p, s_.constraint_limits)
+                                          : PointValue{false, "limits not set", {}, {}});
         s_.history.push_back(std::move(p));
         offer(s_.history.size() - 1);
       }
@@ -142,6 +142,14 @@ class Run {
     if (!s_.best || better_point(s_.values[i], s_.values[*s_.best])) s_.best = i;
   }
 
+  /// Sets the constraint limits from the baseline (history[0]) and judges it.
+  void set_limits(std::vector<double> limits) {
+    s_.constraint_limits = std::move(limits);
+    limits_ready_ = true;
+    s_.values.front() = driver_value(study_, s_.history.front(), s_.constraint_limits);
+    offer(0);
+  }
+
   std::optional<double> best_objective() const {
     if (!s_.best || !s_.values[*s_.best].feasible()) return std::nullopt;
     return s_.values[*s_.best].objective();
@@ -152,6 +160,7 @@ class Run {
   StudyEvaluator& evaluator_;
   StudySummary& s_;
   std::map<std::vector<double>, std::size_t> memo_;
+  bool limits_ready_ = false;
 };
 
 }  // namespace
@@ -199,9 +208,7 @@ StudySummary solve(const Study& study, const StudyOptions& options) {
                                        : DriverTermination::kEvaluationFailed,
                   "the baseline design failed: " + baseline.failure);
   }
-  s.constraint_limits = constraint_limits(study, baseline);
-  s.values.front() = driver_value(study, baseline, s.constraint_limits);
-  run.offer(0);
+  run.set_limits(constraint_limits(study, baseline));
 
   DriverProblem problem = problem_shape(study);
   problem.evaluate = [&](const std::vector<std::vector<double>>& zs) {

@@ -233,7 +233,7 @@ std::string convergence_gnuplot_script(const std::string& title) {
     << "set xlabel 'design point'\nset ylabel 'objective'\nset grid\nset key top right\n"
     << "plot 'history.csv' using 1:($3 == 1 ? $4 : NaN) with points pt 7 ps 0.6 "
        "title 'feasible design points', \\\n"
-    << "     '' using 1:($2 eq \"ok\" && $3 == 0 ? $4 : NaN) with points pt 6 ps 0.6 "
+    << "     '' using 1:(strcol(2) eq \"ok\" && $3 == 0 ? $4 : NaN) with points pt 6 ps 0.6 "
        "title 'infeasible', \\\n"
     << "     '' using 1:5 with steps lw 2 title 'best so far'\n";
   return g.str();

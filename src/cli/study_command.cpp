@@ -39,7 +39,7 @@
 #include "cli/long_run.hpp"
 #include "core/content_hash.hpp"
 #include "core/error.hpp"
-#include "core/input_file.hpp"
+#include "core/json_file.hpp"
 #include "core/output_file.hpp"
 #include "core/version.hpp"
 #include "optim/solve.hpp"

@@ -85,7 +85,9 @@ TEST(ResumeAfterSigkill, SameOptimumAndOneRowPerDistinctEvaluation) {
   EXPECT_EQ(resumed.history[*resumed.best].objective, reference.history[*reference.best].objective);
   EXPECT_EQ(resumed.statistics.case_runs + resumed.statistics.reused_runs,
             static_cast<long>(distinct));
-  if (finished) EXPECT_EQ(runs.load(), 0);
+  if (finished) {
+    EXPECT_EQ(runs.load(), 0);
+  }
   EXPECT_EQ(EvaluationRecorder(dir / "study.sqlite").size(), distinct);
   fs::remove_all(dir);
 }
