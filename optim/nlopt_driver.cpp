@@ -26,6 +26,11 @@
 //    be relative to the distance from the lower bound, z's arbitrary origin,
 //    and would never be met by a variable at its lower bound). MLSL itself
 //    has no ftol/xtol test: it ends on the budget (or a stop request).
+//    DIRECT-L does not get ftol_rel: NLopt's DIRECT stops at the first
+//    iteration that improves the best value by less than ftol_rel, which on
+//    a multimodal objective ends the global search in whatever basin it is
+//    refining (a shifted 2-D Rastrigin: 157 evaluations, a local minimum,
+//    with the default 1e-4); DIRECT-L ends on xtol_rel or the budget.
 //    NLopt's maxtime is not used: the wall-time budget reaches the driver as
 //    should_stop(), checked before every evaluation, so a replay with the same
 //    options follows the same path.
@@ -64,7 +69,7 @@ struct Algorithm {
   bool takes_constraints;  ///< Nonlinear inequality constraints natively.
 };
 
-Algorithm nlopt_algorithm(const std::string& name) {
+Algorithm algorithm_of(const std::string& name) {
   if (name == "nlopt_cobyla") return {nlopt::LN_COBYLA, true};
   if (name == "nlopt_bobyqa") return {nlopt::LN_BOBYQA, false};
   if (name == "nlopt_sbplx") return {nlopt::LN_SBPLX, false};
@@ -86,7 +91,7 @@ void set_tolerances(nlopt::opt& opt, double ftol_rel, double xtol_rel) {
 nlopt::opt local_optimizer(const DriverOptions& options, unsigned n, double ftol_rel,
                            double xtol_rel) {
   const auto name = detail::driver_option<std::string>(options, "local_algorithm");
-  const Algorithm local = nlopt_algorithm(name);
+  const Algorithm local = algorithm_of(name);
   if (local.id != nlopt::LN_COBYLA && local.id != nlopt::LN_BOBYQA && local.id != nlopt::LN_SBPLX) {
     throw std::invalid_argument(
         "run_nlopt: local_algorithm must be nlopt_cobyla, nlopt_bobyqa or "
@@ -294,7 +299,7 @@ void describe(const Outcome& out, const Callbacks& cb, const std::string& algori
 
 DriverResult run_nlopt(const DriverProblem& problem, const DriverOptions& options) {
   detail::check_driver_problem(problem, options, "run_nlopt");
-  const Algorithm algorithm = nlopt_algorithm(options.algorithm);
+  const Algorithm algorithm = algorithm_of(options.algorithm);
   const auto ftol_rel = detail::driver_option<double>(options, "ftol_rel");
   const auto xtol_rel = detail::driver_option<double>(options, "xtol_rel");
   const auto n = static_cast<unsigned>(problem.lower.size());
@@ -303,7 +308,8 @@ DriverResult run_nlopt(const DriverProblem& problem, const DriverOptions& option
   opt.set_lower_bounds(problem.lower);
   opt.set_upper_bounds(problem.upper);
   opt.set_maxeval(static_cast<int>(std::min<long>(options.max_evaluations, INT_MAX)));
-  set_tolerances(opt, ftol_rel, xtol_rel);
+  // DIRECT-L: no ftol_rel (see the header comment).
+  set_tolerances(opt, algorithm.id == nlopt::GN_DIRECT_L ? 0.0 : ftol_rel, xtol_rel);
   if (algorithm.id == nlopt::G_MLSL_LDS) {
     opt.set_local_optimizer(local_optimizer(options, n, ftol_rel, xtol_rel));
   }
@@ -322,7 +328,7 @@ DriverResult run_nlopt(const DriverProblem& problem, const DriverOptions& option
   if (cb.error()) std::rethrow_exception(cb.error());
 
   DriverResult result;
-  describe(outcome, cb, nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(algorithm.id)),
+  describe(outcome, cb, nlopt_algorithm_to_string(static_cast<::nlopt_algorithm>(algorithm.id)),
            result);
   result.best_z = cb.best().z();
   result.best = cb.best().value();

@@ -116,17 +116,29 @@ class NloptGlobalRastrigin : public ::testing::TestWithParam<std::string> {};
 TEST_P(NloptGlobalRastrigin, FindsTheGlobalMinimum) {
   // Start in the basin of the local minimum at x = (3, 3) (f = 18).
   const DriverProblem p = make_problem({0, 0}, {1, 1}, {0.63, 0.63}, 0, rastrigin);
-  const DriverResult r = run_nlopt(p, nlopt_options(GetParam(), 4000, 1e-12, 1e-6, 7));
+  // ISRES, an evolution strategy, needs the larger budget to refine.
+  const long budget = GetParam() == "nlopt_isres" ? 20000 : 4000;
+  const DriverResult r = run_nlopt(p, nlopt_options(GetParam(), budget, 1e-12, 1e-6, 7));
   ASSERT_TRUE(r.best_z);
   // 1e-3 in z is 0.01 in x, a tenth of the distance to the next local minimum.
   EXPECT_LT(max_abs_diff(*r.best_z, {0.33, 0.33}), 1e-3) << r.message;
   EXPECT_LT(r.best.objective(), 0.05);
-  EXPECT_LE(r.evaluations, 4000);
+  EXPECT_LE(r.evaluations, budget);
 }
 
 INSTANTIATE_TEST_SUITE_P(Algorithms, NloptGlobalRastrigin,
                          ::testing::Values("nlopt_direct_l", "nlopt_crs2_lm", "nlopt_isres",
                                            "nlopt_mlsl"));
+
+TEST(NloptDriverTest, DirectLWithTheDefaultTolerancesSearchesTheWholeBudget) {
+  // NLopt's DIRECT would stop on ftol_rel = 1e-4 after 157 evaluations in the
+  // local minimum at x = (3, 3) (f = 17.9); the driver does not pass ftol_rel.
+  const DriverProblem p = make_problem({0, 0}, {1, 1}, {0.63, 0.63}, 0, rastrigin);
+  const DriverResult r = run_nlopt(p, nlopt_options("nlopt_direct_l", 4000, 1e-4, 1e-3));
+  ASSERT_TRUE(r.best_z);
+  EXPECT_LT(max_abs_diff(*r.best_z, {0.33, 0.33}), 1e-3) << r.message;
+  EXPECT_LT(r.best.objective(), 0.05);
+}
 
 TEST(NloptDriverTest, CobylaReachesTheKktPointOfALinearlyConstrainedQuadratic) {
   const DriverProblem p = make_problem({0, 0}, {3, 3}, {0, 0}, 1, constrained_quadratic);
