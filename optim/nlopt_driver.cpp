@@ -35,9 +35,9 @@
 //    should_stop(), checked before every evaluation, so a replay with the same
 //    options follows the same path.
 //  * Determinism: NLopt's random numbers (CRS2-LM, ISRES) come from its own
-//    Mersenne twister, seeded by nlopt::srand(options.seed) immediately
-//    before optimize() in the calling thread; nothing in between draws from
-//    it. COBYLA, BOBYQA, Sbplx, DIRECT-L and MLSL-LDS (Sobol' points, local
+//    Mersenne twister (thread-local state), seeded by nlopt::srand(seed)
+//    immediately before optimize() in the calling thread; nothing in between
+//    draws from it. COBYLA, BOBYQA, Sbplx, DIRECT-L and MLSL-LDS (Sobol' points, local
 //    searches) draw no random numbers: their path does not depend on the seed.
 //  * Exceptions: the callbacks catch everything (an exception must not
 //    unwind through NLopt's C frames), store it, force NLopt to stop and
@@ -187,10 +187,10 @@ class Callbacks {
   double seen_objective(const PointValue& v) {
     const double f = v.objective();
     if (!penalize_) return f;
-    if (!penalty_scale_) penalty_scale_ = std::max(1.0, std::abs(f));
+    if (!penalty_scale_) penalty_scale_ = std::isfinite(f) ? std::max(1.0, std::abs(f)) : 1.0;
     double sum = 0.0;
     for (double c : v.constraints) sum += c > 0.0 ? c * c : 0.0;
-    return f + kPenaltyWeight * *penalty_scale_ * sum;
+    return sum > 0.0 ? f + kPenaltyWeight * *penalty_scale_ * sum : f;
   }
 
   void stop(DriverTermination why, std::string message) {
