@@ -37,8 +37,9 @@
 //  * Determinism: NLopt's random numbers (CRS2-LM, ISRES) come from its own
 //    Mersenne twister (thread-local state), seeded by nlopt::srand(seed)
 //    immediately before optimize() in the calling thread; nothing in between
-//    draws from it. COBYLA, BOBYQA, Sbplx, DIRECT-L and MLSL-LDS (Sobol' points, local
-//    searches) draw no random numbers: their path does not depend on the seed.
+//    draws from it. COBYLA, BOBYQA, Sbplx, DIRECT-L and MLSL-LDS (Sobol'
+//    points, deterministic local searches) draw no random numbers: their
+//    path does not depend on the seed.
 //  * Exceptions: the callbacks catch everything (an exception must not
 //    unwind through NLopt's C frames), store it, force NLopt to stop and
 //    return; run_nlopt rethrows it once optimize() has returned. After a stop
@@ -323,7 +324,9 @@ DriverResult run_nlopt(const DriverProblem& problem, const DriverOptions& option
   }
 
   std::vector<double> z = problem.initial;
-  nlopt::srand(static_cast<unsigned long>(options.seed));  // Right before: nothing else draws.
+  // Right before optimize: nothing else draws in between. (unsigned long is
+  // 64 bits on the LP64 platforms we build on: the whole seed is used.)
+  nlopt::srand(static_cast<unsigned long>(options.seed));
   const Outcome outcome = optimize(opt, z);
   if (cb.error()) std::rethrow_exception(cb.error());
 

@@ -130,6 +130,22 @@ INSTANTIATE_TEST_SUITE_P(Algorithms, NloptGlobalRastrigin,
                          ::testing::Values("nlopt_direct_l", "nlopt_crs2_lm", "nlopt_isres",
                                            "nlopt_mlsl"));
 
+TEST(NloptDriverTest, AnOptimumOnTheLowerBoundsConvergesOnXtolAsAFractionOfTheScale) {
+  // f = z₁ + z₂ on [0, 1]²: minimum on the lower bounds, where a tolerance
+  // relative to z (z = 0 there) could not be met.
+  auto sum = [](const Vec& z) { return value(z[0] + z[1]); };
+  for (const std::string a : {"nlopt_bobyqa", "nlopt_sbplx", "nlopt_cobyla"}) {
+    SCOPED_TRACE(a);
+    const DriverProblem p = make_problem({0, 0}, {1, 1}, {0.5, 0.5}, 0, sum);
+    const DriverResult r = run_nlopt(p, nlopt_options(a, 500, 1e-4, 1e-3));
+    EXPECT_EQ(r.termination, DriverTermination::kConverged) << r.message;
+    EXPECT_NE(r.message.find("XTOL_REACHED"), std::string::npos) << r.message;
+    EXPECT_LT(r.evaluations, 100);
+    ASSERT_TRUE(r.best_z);
+    EXPECT_LT(max_abs_diff(*r.best_z, {0, 0}), 1e-3);
+  }
+}
+
 TEST(NloptDriverTest, DirectLWithTheDefaultTolerancesSearchesTheWholeBudget) {
   // NLopt's DIRECT would stop on ftol_rel = 1e-4 after 157 evaluations in the
   // local minimum at x = (3, 3) (f = 17.9); the driver does not pass ftol_rel.
