@@ -18,6 +18,15 @@
 //    infeasible by about λ / (2w) — the returned best point is judged
 //    honestly by BestPoint on the true objective and constraints, so it is
 //    the best *feasible* point evaluated whenever one exists.
+//  * Worst case over cases with COBYLA: when the problem has several
+//    objective terms (the study asks for the max over cases), COBYLA solves
+//    the epigraph form itself — variables (z, t), minimize t subject to
+//    terms_i(z) − t ≤ 0 and the constraints — since a derivative-free local
+//    method on max_i terms_i stalls on the kinks where two cases are equal,
+//    which is where a minimax optimum lies. t starts at the largest term of
+//    the initial point with an initial step of 10 % of its magnitude (at
+//    least 1e-3); the objective callback returns t without evaluating, the
+//    constraint callback evaluates z. The other algorithms minimize the max.
 //  * Stop criteria: maxeval = max_evaluations (NLopt's own count, and a guard
 //    of ours counting every vector passed to evaluate, so an algorithm that
 //    overshoots NLopt's count is still stopped); ftol_rel as NLopt's relative
@@ -108,8 +117,19 @@ nlopt::opt local_optimizer(const DriverOptions& options, unsigned n, double ftol
 /// point, the reason we stopped, the stored exception.
 class Callbacks {
  public:
-  Callbacks(const DriverProblem& problem, long max_evaluations, bool penalize, nlopt::opt& opt)
-      : problem_(problem), max_evaluations_(max_evaluations), penalize_(penalize), opt_(opt) {}
+  Callbacks(const DriverProblem& problem, long max_evaluations, bool penalize, bool epigraph,
+            nlopt::opt& opt)
+      : problem_(problem),
+        max_evaluations_(max_evaluations),
+        penalize_(penalize),
+        epigraph_(epigraph),
+        opt_(opt) {}
+
+  /// Evaluates the initial point before NLopt starts (the epigraph's t₀);
+  /// nullptr when the run stops there. May throw (nothing of NLopt's runs yet).
+  const PointValue* initial_value(const std::vector<double>& z) {
+    return evaluate(static_cast<unsigned>(z.size()), z.data());
+  }
 
   static double objective(unsigned n, const double* z, double* /*grad*/, void* self) {
     return static_cast<Callbacks*>(self)->objective_at(n, z);
@@ -127,6 +147,7 @@ class Callbacks {
 
  private:
   double objective_at(unsigned n, const double* z) noexcept {
+    if (epigraph_) return z[n - 1];  // t: the constraint callback evaluates z
     try {
       const PointValue* v = evaluate(n, z);
       return v ? seen_objective(*v) : HUGE_VAL;
@@ -140,9 +161,12 @@ class Callbacks {
   /// evaluates the objective first, at the same z); another z is evaluated.
   void constraints_at(unsigned m, double* c, unsigned n, const double* z) noexcept {
     try {
-      const bool same = has_last_ && std::equal(z, z + n, last_z_.begin(), last_z_.end());
-      const PointValue* v = same ? (stopped_ || error_ ? nullptr : &last_) : evaluate(n, z);
-      for (unsigned j = 0; j < m; ++j) c[j] = v ? v->constraints.at(j) : HUGE_VAL;
+      const unsigned nz = epigraph_ ? n - 1 : n;
+      const bool same = has_last_ && std::equal(z, z + nz, last_z_.begin(), last_z_.end());
+      const PointValue* v = same ? (stopped_ || error_ ? nullptr : &last_) : evaluate(nz, z);
+      const unsigned k = epigraph_ ? static_cast<unsigned>(problem_.terms) : 0;
+      for (unsigned i = 0; i < k; ++i) c[i] = v ? v->terms.at(i) - z[nz] : HUGE_VAL;
+      for (unsigned j = k; j < m; ++j) c[j] = v ? v->constraints.at(j - k) : HUGE_VAL;
     } catch (...) {
       fail(std::current_exception());
       std::fill(c, c + m, HUGE_VAL);
@@ -214,6 +238,7 @@ class Callbacks {
   const DriverProblem& problem_;
   const long max_evaluations_;
   const bool penalize_;
+  const bool epigraph_;  ///< COBYLA on (z, t) (see the header comment).
   nlopt::opt& opt_;
   long evaluations_ = 0;
   BestPoint best_;
@@ -296,6 +321,23 @@ void describe(const Outcome& out, const Callbacks& cb, const std::string& algori
   }
 }
 
+/// COBYLA's box, initial step and mconstraint for the epigraph form (z, t).
+void set_epigraph(nlopt::opt& opt, const DriverProblem& problem, Callbacks& cb, double t0) {
+  std::vector<double> lower = problem.lower, upper = problem.upper, step;
+  for (std::size_t i = 0; i < lower.size(); ++i) {
+    step.push_back(upper[i] > lower[i] ? 0.25 * (upper[i] - lower[i]) : 1.0);
+  }
+  lower.push_back(-HUGE_VAL);
+  upper.push_back(HUGE_VAL);
+  step.push_back(std::max(1e-3, 0.1 * std::abs(t0)));
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_initial_step(step);
+  opt.add_inequality_mconstraint(
+      &Callbacks::constraints, &cb,
+      std::vector<double>(problem.terms + problem.constraints, kFeasibilityTolerance));
+}
+
 }  // namespace
 
 DriverResult run_nlopt(const DriverProblem& problem, const DriverOptions& options) {
@@ -303,11 +345,10 @@ DriverResult run_nlopt(const DriverProblem& problem, const DriverOptions& option
   const Algorithm algorithm = algorithm_of(options.algorithm);
   const auto ftol_rel = detail::driver_option<double>(options, "ftol_rel");
   const auto xtol_rel = detail::driver_option<double>(options, "xtol_rel");
-  const auto n = static_cast<unsigned>(problem.lower.size());
+  const bool epigraph = algorithm.id == nlopt::LN_COBYLA && problem.terms > 1;
+  const auto n = static_cast<unsigned>(problem.lower.size() + (epigraph ? 1 : 0));
 
   nlopt::opt opt(algorithm.id, n);
-  opt.set_lower_bounds(problem.lower);
-  opt.set_upper_bounds(problem.upper);
   opt.set_maxeval(static_cast<int>(std::min<long>(options.max_evaluations, INT_MAX)));
   // DIRECT-L: no ftol_rel (see the header comment).
   set_tolerances(opt, algorithm.id == nlopt::GN_DIRECT_L ? 0.0 : ftol_rel, xtol_rel);
@@ -316,18 +357,30 @@ DriverResult run_nlopt(const DriverProblem& problem, const DriverOptions& option
   }
 
   const bool constrained = problem.constraints > 0;
-  Callbacks cb(problem, options.max_evaluations, constrained && !algorithm.takes_constraints, opt);
+  Callbacks cb(problem, options.max_evaluations, constrained && !algorithm.takes_constraints,
+               epigraph, opt);
   opt.set_min_objective(&Callbacks::objective, &cb);
-  if (constrained && algorithm.takes_constraints) {
-    opt.add_inequality_mconstraint(&Callbacks::constraints, &cb,
-                                   std::vector<double>(problem.constraints, kFeasibilityTolerance));
-  }
-
   std::vector<double> z = problem.initial;
-  // Right before optimize: nothing else draws in between. (unsigned long is
-  // 64 bits on the LP64 platforms we build on: the whole seed is used.)
-  nlopt::srand(static_cast<unsigned long>(options.seed));
-  const Outcome outcome = optimize(opt, z);
+  Outcome outcome{nlopt::FORCED_STOP, ""};
+  const PointValue* start = epigraph ? cb.initial_value(z) : nullptr;
+  if (epigraph && start != nullptr) {
+    set_epigraph(opt, problem, cb, start->objective());
+    z.push_back(start->objective());
+  } else if (!epigraph) {
+    opt.set_lower_bounds(problem.lower);
+    opt.set_upper_bounds(problem.upper);
+    if (constrained && algorithm.takes_constraints) {
+      opt.add_inequality_mconstraint(
+          &Callbacks::constraints, &cb,
+          std::vector<double>(problem.constraints, kFeasibilityTolerance));
+    }
+  }
+  if (!epigraph || start != nullptr) {
+    // Right before optimize: nothing else draws in between. (unsigned long is
+    // 64 bits on the LP64 platforms we build on: the whole seed is used.)
+    nlopt::srand(static_cast<unsigned long>(options.seed));
+    outcome = optimize(opt, z);
+  }
   if (cb.error()) std::rethrow_exception(cb.error());
 
   DriverResult result;

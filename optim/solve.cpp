@@ -23,6 +23,13 @@ double seconds_since(Clock::time_point t) {
 
 bool epigraph(const MetricAggregate& a) { return a.aggregate == Aggregate::kEpigraph; }
 
+/// The objective reaches the driver as one term per case: the epigraph form,
+/// and the worst case for COBYLA (which solves its epigraph form itself).
+bool per_case_terms(const Study& study) {
+  return epigraph(study.objective) || (study.objective.aggregate == Aggregate::kMax &&
+                                       study.driver.algorithm == "nlopt_cobyla");
+}
+
 /// Per case, value m of the case (skipped cases: the largest of the others).
 std::vector<double> per_case(const PointEvaluation& p, std::size_t m) {
   std::vector<double> v;
@@ -45,7 +52,7 @@ PointValue driver_value(const Study& study, const PointEvaluation& p,
   v.ok = p.ok;
   v.failure = p.failure;
   if (!p.ok) return v;
-  v.terms = epigraph(study.objective) ? per_case(p, 0) : std::vector<double>{p.objective};
+  v.terms = per_case_terms(study) ? per_case(p, 0) : std::vector<double>{p.objective};
   for (const LinearConstraint& c : study.constraints) {
     const double s = std::max(study.variables[c.a].scale, study.variables[c.b].scale);
     v.constraints.push_back(c.value(p.x) / s);
@@ -78,7 +85,7 @@ DriverProblem problem_shape(const Study& study) {
     p.upper.push_back((v.upper - v.lower) / v.scale);
   }
   p.initial = scaled(study, study.initial());
-  p.terms = epigraph(study.objective) ? n_cases : 1;
+  p.terms = per_case_terms(study) ? n_cases : 1;
   for (std::size_t j = 0; j < study.constraints.size(); ++j) p.linear_constraints.push_back(j);
   p.constraints = study.constraints.size();
   for (const MetricConstraint& c : study.metric_constraints) {

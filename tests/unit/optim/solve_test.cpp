@@ -117,7 +117,7 @@ TEST_F(SolveTest, MetricConstraintsAbsoluteAndBaselineRelativeMeetAtTheKktPoint)
     EXPECT_NEAR(best_x(s)[0], 1.5, 1e-3);
     EXPECT_NEAR(best_x(s)[1], 1.5, 1e-3);
     EXPECT_NEAR(s.history[*s.best].objective, 4.5, 1e-3);
-    EXPECT_LE(s.history[*s.best].constraint_values[0], 3.0 + 1e-6);
+    EXPECT_LE(s.history[*s.best].constraint_values[0], 3.0 * (1.0 + kFeasibilityTolerance));
   }
 }
 
