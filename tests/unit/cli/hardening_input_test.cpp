@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "aero/airfoil.hpp"
 #include "analysis/shol.hpp"
 #include "core/csv_table.hpp"
@@ -65,16 +67,8 @@ std::string reference_hash(const fs::path& p) {
 
 std::string abs(const fs::path& p) { return fs::absolute(p).lexically_normal().string(); }
 
-class HardeningInputTest : public ::testing::Test {
+class HardeningInputTest : public bladesail::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_hardening_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   fs::path write_text(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name) << text;
@@ -114,7 +108,6 @@ class HardeningInputTest : public ::testing::Test {
     EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
   }
 
-  fs::path dir_;
 };
 
 TEST_F(HardeningInputTest, NumberOutOfDoubleRangeExitsTwoWithLineAndColumn) {

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "core/error.hpp"
 #include "core/process.hpp"
 #include "unit/cli/tiny_inputs.hpp"
@@ -27,18 +29,9 @@ using testing::run_cli;
 
 bool have_gnuplot() { return run_process({"gnuplot", {"--version"}, {}, {}, {}}).succeeded(); }
 
-class OutputTest : public ::testing::Test {
+class OutputTest : public bladesail::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_output_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  fs::path dir_;
 };
 
 // ------------------------------------------------------------ exceptions

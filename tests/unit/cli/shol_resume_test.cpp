@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "unit/cli/tiny_inputs.hpp"
 
 extern char** environ;
@@ -28,16 +30,8 @@ using nlohmann::json;
 using testing::read_text;
 using testing::run_cli;
 
-class SholResumeTest : public ::testing::Test {
+class SholResumeTest : public bladesail::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_shol_resume_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   /// Two directions and two initial azimuths: a 0 kt pass of 2 transients,
   /// then passes of 4 (an interruption can fall inside a pass).
@@ -47,7 +41,6 @@ class SholResumeTest : public ::testing::Test {
     return testing::write_tiny_shol(dir_, file, "s", e);
   }
 
-  fs::path dir_;
 };
 
 json read_json(const fs::path& file) { return json::parse(read_text(file)); }

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "unit/cli/tiny_inputs.hpp"
 
 namespace bladesail::cli {
@@ -19,16 +21,8 @@ using nlohmann::json;
 using testing::read_text;
 using testing::run_cli;
 
-class StudyCommandTest : public ::testing::Test {
+class StudyCommandTest : public bladesail::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_study_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   /// A study of the tiny case's constant collective over two wind speeds, a
   /// 3-level full factorial (0, 2, 4 deg; the baseline 2 deg is one of them).
@@ -51,7 +45,6 @@ class StudyCommandTest : public ::testing::Test {
     return dir_ / "study.json";
   }
 
-  fs::path dir_;
 };
 
 json read_json(const fs::path& f) { return json::parse(read_text(f)); }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "cli/app.hpp"
 #include "cli/input_kinds.hpp"
 #include "core/json_file.hpp"
@@ -30,16 +32,8 @@ RunResult run_cli(const std::vector<std::string>& args) {
 }
 
 /// A scratch folder per test, removed afterwards.
-class ValidateTest : public ::testing::Test {
+class ValidateTest : public bladesail::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_validate_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   /// The bundled baseline rotor with its relative paths made absolute.
   json baseline_rotor() const {
@@ -63,7 +57,6 @@ class ValidateTest : public ::testing::Test {
     return write_text(name, doc.dump(2));
   }
 
-  fs::path dir_;
 };
 
 TEST_F(ValidateTest, EveryBundledJsonFileIsValid) {

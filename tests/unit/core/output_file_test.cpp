@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 
@@ -25,16 +27,8 @@ std::string read_text(const fs::path& file) {
   return s.str();
 }
 
-class OutputFileTest : public ::testing::Test {
+class OutputFileTest : public bladesail::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_output_file_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   /// The names in dir_, to see that no temporary file was left behind.
   std::vector<std::string> names() const {
@@ -57,7 +51,6 @@ class OutputFileTest : public ::testing::Test {
     return "";
   }
 
-  fs::path dir_;
 };
 
 TEST_F(OutputFileTest, ReplacesTheTargetWithTheNewBytes) {

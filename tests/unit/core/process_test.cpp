@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "core/process.hpp"
 
 namespace bladesail {
@@ -21,17 +23,8 @@ std::string read_text(const fs::path& file) {
   return s.str();
 }
 
-class ProcessTest : public ::testing::Test {
+class ProcessTest : public bladesail::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_process_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
 };
 
 TEST_F(ProcessTest, ArgumentsReachTheProgramVerbatimAndNothingIsExecuted) {

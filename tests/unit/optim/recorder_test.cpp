@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "core/error.hpp"
 
 namespace bladesail::optim {
@@ -22,18 +24,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class RecorderTest : public ::testing::Test {
+class RecorderTest : public bladesail::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_recorder_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  fs::path dir_;
 };
 
 RecordedEvaluation completed(const std::string& key) {

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "analytic_runner.hpp"
 #include "optim/solve.hpp"
 #include "optim/study.hpp"
@@ -22,16 +24,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::AnalyticPoint;
 
-class SolveTest : public ::testing::Test {
+class SolveTest : public bladesail::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_solve_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   Study load(const json& doc) {
     const fs::path file = dir_ / "study.json";
@@ -39,7 +33,6 @@ class SolveTest : public ::testing::Test {
     return load_study(file);
   }
 
-  fs::path dir_;
 };
 
 json local(const std::string& algorithm, long budget = 400) {

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "core/schema.hpp"
@@ -49,16 +51,8 @@ json minimal_study(const std::string& rotor = kH46, const std::string& base_case
           {"objective", {{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}}}};
 }
 
-class StudyTest : public ::testing::Test {
+class StudyTest : public bladesail::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_study_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   fs::path write(const std::string& name, const json& doc) const {
     const fs::path file = dir_ / name;
@@ -92,7 +86,6 @@ class StudyTest : public ::testing::Test {
     return write("case.json", c);
   }
 
-  fs::path dir_;
 };
 
 /// The issue at `pointer`; fails the test if there is none.
