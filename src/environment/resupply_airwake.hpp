@@ -21,7 +21,8 @@
 // Grids: two landing spots (1: x = −11, y = 0, the deck centre; 2: x = −8,
 // y = 0, forward, closer to the hangar), 11 × 11 nodes at 2 m spacing centred
 // on the spot, heights 2, 4, 6 and 8 m above the deck; WOD directions
-// 0..330° every 30°.
+// 0..345° every 15° (the frigate: every 30°), so that winds 15–30° off the
+// bow, where the windward-edge upwash grows fastest, are resolved.
 #pragma once
 
 #include <Eigen/Core>

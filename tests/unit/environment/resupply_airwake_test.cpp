@@ -26,7 +26,7 @@ TEST(ResupplyAirwake, BundledFileEqualsTheGenerator) {
   }
   const AirwakeDataSet file = read_airwake_csv(kBundled);
   ASSERT_EQ(file.entries.size(), generated.entries.size());
-  EXPECT_EQ(file.entries.size(), 24u);  // 2 spots x 12 directions
+  EXPECT_EQ(file.entries.size(), 48u);  // 2 spots x 24 directions
   EXPECT_TRUE(file.three_dimensional && file.has_intensities);
   EXPECT_NE(file.comments.at(0).find("ILLUSTRATIVE"), std::string::npos);
   EXPECT_NE(file.comments.at(0).find("NOT MEASURED, NOT CFD"), std::string::npos);
