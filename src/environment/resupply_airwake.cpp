@@ -9,9 +9,9 @@ namespace bladesail::environment {
 namespace {
 
 // Geometry, m (ship frame S).
-constexpr double kDeckAft = -22.0;     // stern
-constexpr double kDeckHalf = 10.0;     // deck half-width b
-constexpr double kHangarHalf = 9.0;    // hangar half-width
+constexpr double kDeckAft = -22.0;      // stern
+constexpr double kDeckHalf = 10.0;      // deck half-width b
+constexpr double kHangarHalf = 9.0;     // hangar half-width
 constexpr double kHangarHeight = 11.0;  // H
 
 // Feature strengths (fractions of V) and lengths (m); the formulas are in
@@ -79,8 +79,8 @@ DeckEdges deck_edges(double x, double y, double z, double s) {
   const double b = kDeckHalf;
   const double eta = b + (s >= 0.0 ? y : -y);  // distance leeward of the windward edge
   const double along = logistic((x - kDeckAft) / 1.5);
-  const double w_up = kEdgeUpwash * std::pow(a, kUpwashExponent) * along * std::exp(-std::pow(eta / kEdgeWidth, 2)) *
-                      std::exp(-z / kEdgeDepth);
+  const double w_up = kEdgeUpwash * std::pow(a, kUpwashExponent) * along *
+                      std::exp(-std::pow(eta / kEdgeWidth, 2)) * std::exp(-z / kEdgeDepth);
   const double z_sep = 1.0 + 0.3 * std::clamp(eta, 0.0, 2.0 * b);
   const double in_lee = along * logistic(eta / 0.7);
   const double deficit = kLeeDeficit * a * in_lee * logistic((z_sep - z) / 1.0);
