@@ -14,13 +14,17 @@ constexpr double kDeckHalf = 10.0;      // deck half-width b
 constexpr double kHangarHalf = 9.0;     // hangar half-width
 constexpr double kHangarHeight = 11.0;  // H
 
-// Feature strengths (fractions of V) and lengths (m); the formulas are in
-// docs/theory/environment.md §2.2, which names each of these.
+// Feature strengths (fractions of V) and lengths (m); the formulas, with these
+// values written in, are in docs/theory/environment.md §2.2. The edge terms
+// were set (illustratively, not from data) so that the representative H-46
+// engagement exceeds the 18 %R clearance at the seed's incident wind (42 kt
+// from 25° starboard) while headwinds hold it: the measured envelope is in
+// the same section.
 constexpr double kDeficit = 1.15;        // hangar-wake deficit at the face
 constexpr double kWakeDescent = 0.45;    // fraction of H the shear layer descends
 constexpr double kRoofDownwash = 0.45;   // peak roof downwash
 constexpr double kFaceUpflow = 0.10;     // upflow against the hangar face
-constexpr double kEdgeUpwash = 1.2;      // windward-edge upwash per |sin θ|
+constexpr double kEdgeUpwash = 1.2;      // windward-edge upwash per |sin θ|^0.5
 constexpr double kUpwashExponent = 0.5;  // upwash grows as |sin θ|^0.5
 constexpr double kEdgeWidth = 8.0;       // lateral extent of the upwash
 constexpr double kEdgeDepth = 20.0;      // height over which the upwash fades
