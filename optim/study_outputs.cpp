@@ -211,7 +211,12 @@ void write_study_outputs(const Study& study, const StudySummary& s, const fs::pa
   write_cases(study, s, dir / "cases.csv");
   if (s.best) write_ready_to_run(study, s, dir);
   const std::string title = incomplete_note.empty() ? study.name : study.name + " (incomplete)";
-  write_file_atomic(dir / "convergence.gp", convergence_gnuplot_script(title));
+  const std::string objective = std::string(aggregate_name(study.objective.aggregate ==
+                                                                     Aggregate::kEpigraph
+                                                                 ? Aggregate::kMax
+                                                                 : study.objective.aggregate)) +
+                                " of " + study.objective.metric;
+  write_file_atomic(dir / "convergence.gp", convergence_gnuplot_script(title, objective));
   write_file_atomic(dir / "cases.gp", cases_gnuplot_script(title, study.objective.metric));
   write_file_atomic(dir / "summary.txt", (incomplete_note.empty() ? "" : incomplete_note + "\n\n") +
                                              s.full_report(study));
@@ -222,7 +227,7 @@ void write_study_outputs(const Study& study, const StudySummary& s, const fs::pa
   write_file_atomic(dir / "optimum.json", doc.dump(1) + "\n");
 }
 
-std::string convergence_gnuplot_script(const std::string& title) {
+std::string convergence_gnuplot_script(const std::string& title, const std::string& objective) {
   std::ostringstream g;
   g << "# Convergence of the study: run `gnuplot convergence.gp` in this folder.\n"
     << "set terminal svg size 900,520 dynamic enhanced font 'Helvetica,12'\n"
@@ -230,7 +235,8 @@ std::string convergence_gnuplot_script(const std::string& title) {
     << "set datafile separator comma\n"
     << "set key autotitle columnhead\n"
     << "set title " << gnuplot_quote(title) << " noenhanced\n"
-    << "set xlabel 'design point'\nset ylabel 'objective'\nset grid\nset key top right\n"
+    << "set xlabel 'design point'\nset ylabel " << gnuplot_quote(objective) << " noenhanced\n"
+    << "set grid\nset key top right\n"
     << "plot 'history.csv' using 1:($3 == 1 ? $4 : NaN) with points pt 7 ps 0.6 "
        "title 'feasible design points', \\\n"
     << "     '' using 1:(strcol(2) eq \"ok\" && $3 == 0 ? $4 : NaN) with points pt 6 ps 0.6 "
@@ -247,6 +253,7 @@ std::string cases_gnuplot_script(const std::string& title, const std::string& me
     << "set datafile separator comma\n"
     << "set title " << gnuplot_quote(title) << " noenhanced\n"
     << "set ylabel " << gnuplot_quote(metric) << " noenhanced\n"
+    << "set key autotitle columnhead\nset yrange [0:*]\n"
     << "set style data histograms\nset style histogram clustered gap 1\n"
     << "set style fill solid 0.7 border -1\nset boxwidth 0.9\nset grid ytics\n"
     << "set xtics rotate by -60 noenhanced font ',8'\nset key top right\n"

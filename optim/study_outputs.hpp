@@ -40,8 +40,9 @@ void write_study_outputs(const Study& study, const StudySummary& summary,
                          const std::filesystem::path& dir, const std::string& incomplete_note = "");
 
 /// The script drawing convergence.svg from history.csv: objective of every
-/// feasible design point and the best so far vs design point index.
-std::string convergence_gnuplot_script(const std::string& title);
+/// feasible design point and the best so far vs design point index
+/// (`objective` labels the axis).
+std::string convergence_gnuplot_script(const std::string& title, const std::string& objective);
 /// The script drawing cases.svg from cases.csv: baseline vs best per case.
 std::string cases_gnuplot_script(const std::string& title, const std::string& metric);
 
