@@ -1,7 +1,7 @@
 # bladesail: the two newcomer commands and the developer chores.
 #   make demo   install what is missing, build, run the main job on the bundled data
 #   make test   install what is missing, build, run the whole test suite
-# Other targets: build, sanitize (ASan+UBSan test run), fuzz / fuzz-ci (libFuzzer harnesses),
+# Other targets: build, test-slow (the long example studies), sanitize (ASan+UBSan test run), fuzz / fuzz-ci (libFuzzer harnesses),
 # docs, format, bench, deps, clean.
 
 BUILD    ?= build/release
@@ -22,7 +22,7 @@ PACKAGES = cmake make g++ pkg-config libeigen3-dev nlohmann-json3-dev libnlopt-c
 # The fuzz build needs clang with its libFuzzer runtime and OpenMP (tests/fuzz).
 FUZZ_PACKAGES = clang libclang-rt-dev libomp-dev
 
-.PHONY: demo test build configure deps fuzz-deps sanitize fuzz-build fuzz fuzz-ci docs format \
+.PHONY: demo test test-slow build configure deps fuzz-deps sanitize fuzz-build fuzz fuzz-ci docs format \
         bench clean
 
 # Installs whichever of $(1) is missing (apt-get update first, only when needed).
@@ -49,6 +49,10 @@ build: configure
 
 test: build
 	cd $(BUILD) && ctest -LE slow --output-on-failure -j $(JOBS)
+
+# The long tests the default test command leaves out (label `slow`: the example studies).
+test-slow: build
+	cd $(BUILD) && ctest -L slow --output-on-failure
 
 demo: build
 	@rm -rf $(RESULTS) && mkdir -p $(RESULTS)

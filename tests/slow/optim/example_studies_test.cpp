@@ -1,0 +1,44 @@
+// The three example studies of studies/examples run to their budgets
+// (label `slow`: about two minutes on two cores; `make test-slow`), each
+// against its regression baseline: the optimum measured when the example was
+// made (bladesail 2026-12-18, 2 threads; the answer does not depend on the
+// thread count) within 1 % — the studies are deterministic, so only a change
+// of the solver, the drivers or the compiler's floating point can move it —
+// and an optimum better than the baseline design by the margin it showed.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "optim/solve.hpp"
+#include "optim/study.hpp"
+
+namespace bladesail::optim {
+namespace {
+
+struct Example {
+  const char* file;
+  double baseline_pct_R;  ///< The baseline design's worst downward tip deflection.
+  double optimum_pct_R;   ///< The optimum found when the example was made.
+};
+
+class ExampleStudy : public ::testing::TestWithParam<Example> {};
+
+TEST_P(ExampleStudy, ReachesItsRecordedOptimum) {
+  const Example e = GetParam();
+  const Study study =
+      load_study(std::filesystem::path(BLADESAIL_SOURCE_DIR) / "studies/examples" / e.file);
+  StudyOptions o;
+  o.threads = 2;
+  const StudySummary s = solve(study, o);
+  ASSERT_TRUE(s.success()) << s.message;
+  EXPECT_NEAR(s.baseline().objective, e.baseline_pct_R, 0.01 * e.baseline_pct_R);
+  EXPECT_NEAR(s.history[*s.best].objective, e.optimum_pct_R, 0.01 * e.optimum_pct_R);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ExampleStudy,
+                         ::testing::Values(Example{"study_collective_schedule.json", 19.66, 17.53},
+                                           Example{"study_flap_damper_stops.json", 21.32, 20.09},
+                                           Example{"study_spoiler.json", 21.31, 18.15}));
+
+}  // namespace
+}  // namespace bladesail::optim
