@@ -312,15 +312,15 @@ double ModalBladeSystem::max_frequency(const MotionState& s) const {
 }
 
 double ModalBladeSystem::displacement_error(const Eigen::VectorXd& dp) const {
-  // BladeModel::deflection_measure of Φ dp, from the projected rows.
+  // BladeModel::deflection_measure of Φ dp, from the projected rows (rows 0
+  // and 1 of sample_rows are the tip's flap and lag displacement).
   const ModalSpace& sp = space();
-  // Rows 0 and 1 of sample_rows are the tip's flap and lag displacement.
-  double m =
-      std::max(std::abs(sp.sample_rows.row(0).dot(dp)), std::abs(sp.sample_rows.row(1).dot(dp))) /
-      case_.model.radius_m();
-  if (sp.flap_hinge_row.size() > 0) m = std::max(m, std::abs(sp.flap_hinge_row.dot(dp)));
-  if (sp.lag_hinge_row.size() > 0) m = std::max(m, std::abs(sp.lag_hinge_row.dot(dp)));
-  return m;
+  auto hinge = [&](const Eigen::VectorXd& row) {
+    return row.size() > 0 ? std::optional<double>(row.dot(dp)) : std::nullopt;
+  };
+  return structure::deflection_measure(sp.sample_rows.row(0).dot(dp), sp.sample_rows.row(1).dot(dp),
+                                       case_.model.radius_m(), hinge(sp.flap_hinge_row),
+                                       hinge(sp.lag_hinge_row));
 }
 
 BladeSample ModalBladeSystem::sample(const MotionState& s) const {

@@ -469,9 +469,19 @@ double BladeModel::tip_flap_m(const Eigen::VectorXd& q) const {
 
 double BladeModel::deflection_measure(const Eigen::VectorXd& dq) const {
   const SectionDisplacement tip = displacement_at(dq, radius_);
-  double m = std::max(std::abs(tip.w_m), std::abs(tip.v_m)) / radius_;
-  for (const auto& dof : {root_dofs_.flap_hinge, root_dofs_.lag_hinge}) {
-    if (dof) m = std::max(m, std::abs(dq[*dof]));
+  auto hinge = [&](const std::optional<int>& dof) {
+    return dof ? std::optional<double>(dq[*dof]) : std::nullopt;
+  };
+  return structure::deflection_measure(tip.w_m, tip.v_m, radius_, hinge(root_dofs_.flap_hinge),
+                                       hinge(root_dofs_.lag_hinge));
+}
+
+double deflection_measure(double tip_flap_m, double tip_lag_m, double radius_m,
+                          std::optional<double> flap_hinge_rad,
+                          std::optional<double> lag_hinge_rad) {
+  double m = std::max(std::abs(tip_flap_m), std::abs(tip_lag_m)) / radius_m;
+  for (const auto& angle : {flap_hinge_rad, lag_hinge_rad}) {
+    if (angle) m = std::max(m, std::abs(*angle));
   }
   return m;
 }

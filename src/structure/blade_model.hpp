@@ -197,4 +197,11 @@ class BladeModel {
 /// piecewise-linear mass; the centrifugal tension is Ω² times this.
 double centrifugal_moment(const rotor::Blade& blade, double r_m, double radius_m);
 
+/// The size of a displacement increment in the blade-sailing metrics, as
+/// BladeModel::deflection_measure and the modal space compute it from their
+/// own rows: max(|tip flap|, |tip lag|) / R and |hinge angle| of the hinges
+/// present (rad). Dimensionless.
+double deflection_measure(double tip_flap_m, double tip_lag_m, double radius_m,
+                          std::optional<double> flap_hinge_rad, std::optional<double> lag_hinge_rad);
+
 }  // namespace bladesail::structure
