@@ -9,6 +9,7 @@
 
 #include "environment/airwake_grid.hpp"
 #include "environment/frigate_airwake.hpp"
+#include "unit/environment/bundled_airwake.hpp"
 
 namespace bladesail::environment {
 namespace {
@@ -17,30 +18,8 @@ const std::filesystem::path kBundled =
     std::filesystem::path(BLADESAIL_SOURCE_DIR) / "data/airwakes/frigate_illustrative.csv";
 
 TEST(FrigateAirwake, BundledFileEqualsTheGenerator) {
-  const AirwakeDataSet generated = illustrative_frigate_airwake();
-  if (const char* env = std::getenv("BLADESAIL_REGENERATE_DATA"); env && std::string(env) == "1") {
-    std::ofstream out(kBundled);
-    write_airwake_csv(generated, out);
-  }
-  const AirwakeDataSet file = read_airwake_csv(kBundled);
-  ASSERT_EQ(file.entries.size(), generated.entries.size());
-  EXPECT_EQ(file.entries.size(), 36u);  // 3 spots x 12 directions
-  EXPECT_TRUE(file.three_dimensional && file.has_intensities);
-  EXPECT_NE(file.comments.at(0).find("ILLUSTRATIVE"), std::string::npos);
-  for (std::size_t e = 0; e < file.entries.size(); ++e) {
-    const auto& a = file.entries[e];
-    const auto& b = generated.entries[e];
-    ASSERT_EQ(a.spot, b.spot);
-    ASSERT_EQ(a.direction_deg, b.direction_deg);
-    ASSERT_TRUE(a.grid.same_nodes(b.grid));
-    for (std::size_t n = 0; n < a.grid.values().size(); ++n) {
-      for (int c = 0; c < 6; ++c) {
-        // Both are the double nearest to the same 4-decimal number.
-        ASSERT_EQ(a.grid.values()[n][c], b.grid.values()[n][c]) << "entry " << e << " node " << n;
-      }
-    }
-  }
-  EXPECT_LT(std::filesystem::file_size(kBundled), 2u * 1024 * 1024);
+  testing::expect_bundled_file_equals(illustrative_frigate_airwake(), kBundled,
+                                      36u);  // 3 spots x 12 directions
 }
 
 TEST(FrigateAirwake, MirrorSymmetricAboutTheCentreline) {

@@ -11,6 +11,7 @@
 
 #include "environment/airwake_grid.hpp"
 #include "environment/resupply_airwake.hpp"
+#include "unit/environment/bundled_airwake.hpp"
 
 namespace bladesail::environment {
 namespace {
@@ -19,31 +20,8 @@ const std::filesystem::path kBundled =
     std::filesystem::path(BLADESAIL_SOURCE_DIR) / "data/airwakes/resupply_illustrative.csv";
 
 TEST(ResupplyAirwake, BundledFileEqualsTheGenerator) {
-  const AirwakeDataSet generated = illustrative_resupply_airwake();
-  if (const char* env = std::getenv("BLADESAIL_REGENERATE_DATA"); env && std::string(env) == "1") {
-    std::ofstream out(kBundled);
-    write_airwake_csv(generated, out);
-  }
-  const AirwakeDataSet file = read_airwake_csv(kBundled);
-  ASSERT_EQ(file.entries.size(), generated.entries.size());
-  EXPECT_EQ(file.entries.size(), 48u);  // 2 spots x 24 directions
-  EXPECT_TRUE(file.three_dimensional && file.has_intensities);
-  EXPECT_NE(file.comments.at(0).find("ILLUSTRATIVE"), std::string::npos);
-  EXPECT_NE(file.comments.at(0).find("NOT MEASURED, NOT CFD"), std::string::npos);
-  for (std::size_t e = 0; e < file.entries.size(); ++e) {
-    const auto& a = file.entries[e];
-    const auto& b = generated.entries[e];
-    ASSERT_EQ(a.spot, b.spot);
-    ASSERT_EQ(a.direction_deg, b.direction_deg);
-    ASSERT_TRUE(a.grid.same_nodes(b.grid));
-    for (std::size_t n = 0; n < a.grid.values().size(); ++n) {
-      for (int c = 0; c < 6; ++c) {
-        // Both are the double nearest to the same 4-decimal number.
-        ASSERT_EQ(a.grid.values()[n][c], b.grid.values()[n][c]) << "entry " << e << " node " << n;
-      }
-    }
-  }
-  EXPECT_LT(std::filesystem::file_size(kBundled), 2u * 1024 * 1024);
+  testing::expect_bundled_file_equals(illustrative_resupply_airwake(), kBundled,
+                                      48u);  // 2 spots x 24 directions
 }
 
 TEST(ResupplyAirwake, FileNodesAreTheModelWithinTheRounding) {
