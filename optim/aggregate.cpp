@@ -62,8 +62,10 @@ double aggregate(const MetricAggregate& a, const std::vector<CaseValue>& values)
       for (const CaseValue& c : values) m = std::max(m, c.value);
       return m;
     }
-    case Aggregate::kMean: return weighted_mean(values);
-    case Aggregate::kKs: return ks(values, a.rho);
+    case Aggregate::kMean:
+      return weighted_mean(values);
+    case Aggregate::kKs:
+      return ks(values, a.rho);
     case Aggregate::kCvar: {
       if (!a.cvar_over_seeds) return cvar(values, a.alpha);
       std::map<std::string, std::vector<CaseValue>> groups;
@@ -72,18 +74,24 @@ double aggregate(const MetricAggregate& a, const std::vector<CaseValue>& values)
       for (const auto& [name, g] : groups) worst = std::max(worst, cvar(g, a.alpha));
       return worst;
     }
-    case Aggregate::kEpigraph: break;
+    case Aggregate::kEpigraph:
+      break;
   }
   throw std::invalid_argument("the epigraph form has one term per case, not one aggregate");
 }
 
 const char* aggregate_name(Aggregate a) {
   switch (a) {
-    case Aggregate::kMax: return "max";
-    case Aggregate::kMean: return "mean";
-    case Aggregate::kKs: return "ks";
-    case Aggregate::kCvar: return "cvar";
-    case Aggregate::kEpigraph: return "epigraph";
+    case Aggregate::kMax:
+      return "max";
+    case Aggregate::kMean:
+      return "mean";
+    case Aggregate::kKs:
+      return "ks";
+    case Aggregate::kCvar:
+      return "cvar";
+    case Aggregate::kEpigraph:
+      return "epigraph";
   }
   return "?";
 }

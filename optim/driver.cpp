@@ -18,13 +18,20 @@ double PointValue::max_violation() const {
 
 const char* termination_name(DriverTermination t) {
   switch (t) {
-    case DriverTermination::kConverged: return "converged";
-    case DriverTermination::kCompleted: return "completed";
-    case DriverTermination::kMaxEvaluations: return "max_evaluations";
-    case DriverTermination::kMaxWallTime: return "max_wall_time";
-    case DriverTermination::kInterrupted: return "interrupted";
-    case DriverTermination::kEvaluationFailed: return "evaluation_failed";
-    case DriverTermination::kSolverFailure: return "solver_failure";
+    case DriverTermination::kConverged:
+      return "converged";
+    case DriverTermination::kCompleted:
+      return "completed";
+    case DriverTermination::kMaxEvaluations:
+      return "max_evaluations";
+    case DriverTermination::kMaxWallTime:
+      return "max_wall_time";
+    case DriverTermination::kInterrupted:
+      return "interrupted";
+    case DriverTermination::kEvaluationFailed:
+      return "evaluation_failed";
+    case DriverTermination::kSolverFailure:
+      return "solver_failure";
   }
   return "unknown";
 }

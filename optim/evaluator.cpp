@@ -17,11 +17,16 @@ using nlohmann::json;
 
 const char* case_status_name(CaseStatus s) {
   switch (s) {
-    case CaseStatus::kCompleted: return "completed";
-    case CaseStatus::kFailed: return "failed";
-    case CaseStatus::kPenalized: return "penalized";
-    case CaseStatus::kSkipped: return "skipped";
-    case CaseStatus::kNotRun: return "not_run";
+    case CaseStatus::kCompleted:
+      return "completed";
+    case CaseStatus::kFailed:
+      return "failed";
+    case CaseStatus::kPenalized:
+      return "penalized";
+    case CaseStatus::kSkipped:
+      return "skipped";
+    case CaseStatus::kNotRun:
+      return "not_run";
   }
   return "?";
 }
@@ -50,7 +55,8 @@ json attempt_document(const json& patched, int a) {
   json& solver = doc["solver"];
   const double f = std::ldexp(1.0, -a);
   for (const char* key : {"azimuth_step_deg", "max_time_step_s"}) {
-    if (solver.contains(key) && solver[key].is_number()) solver[key] = solver[key].get<double>() * f;
+    if (solver.contains(key) && solver[key].is_number())
+      solver[key] = solver[key].get<double>() * f;
   }
   return doc;
 }
@@ -119,13 +125,10 @@ void StudyEvaluator::run_pair(Pair& pair) {
         run.ok = false;
         run.failure = e.what();
       }
-      rec = RecordedEvaluation{key,
-                               run.ok ? EvaluationStatus::kCompleted : EvaluationStatus::kFailed,
-                               run.ok ? "" : run.failure,
-                               run.ok ? run.metrics : json(nullptr),
-                               std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                             start)
-                                   .count()};
+      rec = RecordedEvaluation{
+          key, run.ok ? EvaluationStatus::kCompleted : EvaluationStatus::kFailed,
+          run.ok ? "" : run.failure, run.ok ? run.metrics : json(nullptr),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
       if (options_.recorder != nullptr) options_.recorder->record(*rec);
       out.run_time_s += rec->wall_time_s;
     }
@@ -163,7 +166,9 @@ void StudyEvaluator::finish_point(PointEvaluation& p) const {
           c.status = CaseStatus::kPenalized;
           c.values.assign(n_metrics, *policy.value);
           break;
-        case FailurePolicy::Action::kSkipCase: c.status = CaseStatus::kSkipped; break;
+        case FailurePolicy::Action::kSkipCase:
+          c.status = CaseStatus::kSkipped;
+          break;
         default:
           p.ok = false;
           p.failure = "case " + study_.cases[k].id + " failed: " + c.failure;
@@ -198,7 +203,8 @@ void StudyEvaluator::finish_point(PointEvaluation& p) const {
   p.constraint_values.resize(study_.metric_constraints.size());
   p.constraint_terms.resize(study_.metric_constraints.size());
   for (std::size_t j = 0; j < study_.metric_constraints.size(); ++j) {
-    p.constraint_values[j] = evaluate(study_.metric_constraints[j].of, j + 1, p.constraint_terms[j]);
+    p.constraint_values[j] =
+        evaluate(study_.metric_constraints[j].of, j + 1, p.constraint_terms[j]);
   }
 }
 

@@ -80,7 +80,7 @@ struct CaseOutcome {
   int failed_attempts = 0;
   double wall_time_s = 0.0;  ///< Of every attempt (reused ones as recorded).
   double run_time_s = 0.0;   ///< Of the attempts run now.
-  nlohmann::json metrics;  ///< kCompleted: the metrics document; otherwise null.
+  nlohmann::json metrics;    ///< kCompleted: the metrics document; otherwise null.
   /// The case's value of every metric the study names (objective first, then
   /// each metric constraint's); empty for a failed or skipped case.
   std::vector<double> values;
@@ -90,9 +90,9 @@ struct CaseOutcome {
 struct PointEvaluation {
   std::vector<double> x;
   bool ok = true;
-  bool interrupted = false;     ///< Cancelled before every case ran.
-  bool invalid_design = false;  ///< patch() refused the point.
-  std::string failure;          ///< Why not ok: the case id and reason.
+  bool interrupted = false;        ///< Cancelled before every case ran.
+  bool invalid_design = false;     ///< patch() refused the point.
+  std::string failure;             ///< Why not ok: the case id and reason.
   std::vector<CaseOutcome> cases;  ///< One per Study::cases.
   /// The objective's aggregate (epigraph: the max over the cases).
   double objective = 0.0;

@@ -26,8 +26,8 @@ bool epigraph(const MetricAggregate& a) { return a.aggregate == Aggregate::kEpig
 /// The objective reaches the driver as one term per case: the epigraph form,
 /// and the worst case for COBYLA (which solves its epigraph form itself).
 bool per_case_terms(const Study& study) {
-  return epigraph(study.objective) || (study.objective.aggregate == Aggregate::kMax &&
-                                       study.driver.algorithm == "nlopt_cobyla");
+  return epigraph(study.objective) ||
+         (study.objective.aggregate == Aggregate::kMax && study.driver.algorithm == "nlopt_cobyla");
 }
 
 /// Per case, value m of the case (skipped cases: the largest of the others).
@@ -241,8 +241,10 @@ bool StudySummary::success() const {
   switch (termination) {
     case DriverTermination::kInterrupted:
     case DriverTermination::kEvaluationFailed:
-    case DriverTermination::kSolverFailure: return false;
-    default: return best && values[*best].feasible();
+    case DriverTermination::kSolverFailure:
+      return false;
+    default:
+      return best && values[*best].feasible();
   }
 }
 
@@ -284,8 +286,8 @@ std::string StudySummary::full_report(const Study& study) const {
   o << "Study: " << study.name << "\n"
     << "Driver: " << study.driver.algorithm << ", budget " << study.driver.max_evaluations
     << " design points, seed " << study.driver.seed << "\n"
-    << "Termination: " << termination_name(termination) << (message.empty() ? "" : " — ")
-    << message << "\n"
+    << "Termination: " << termination_name(termination) << (message.empty() ? "" : " — ") << message
+    << "\n"
     << "Result: " << one_line(study) << "\n\n";
   if (!best) {
     o << "No design point was evaluated successfully: no result.\n";
@@ -293,10 +295,11 @@ std::string StudySummary::full_report(const Study& study) const {
   }
   const PointEvaluation& b = history[*best];
   const PointEvaluation& base = history.front();
-  o << "Objective (" << objective_label(study) << "): best " << number(b.objective)
-    << ", baseline " << number(base.objective) << "\n\nDesign variables:\n";
+  o << "Objective (" << objective_label(study) << "): best " << number(b.objective) << ", baseline "
+    << number(base.objective) << "\n\nDesign variables:\n";
   o << std::left << std::setw(28) << "  name" << std::setw(12) << "baseline" << std::setw(12)
-    << "best" << std::setw(12) << "lower" << std::setw(12) << "upper" << "\n";
+    << "best" << std::setw(12) << "lower" << std::setw(12) << "upper"
+    << "\n";
   for (std::size_t i = 0; i < study.variables.size(); ++i) {
     const DesignVariable& v = study.variables[i];
     const bool at_bound = b.x[i] <= v.lower + 1e-9 * v.scale || b.x[i] >= v.upper - 1e-9 * v.scale;
@@ -310,15 +313,16 @@ std::string StudySummary::full_report(const Study& study) const {
       const MetricConstraint& c = study.metric_constraints[j];
       const double value = b.constraint_values[j], limit = constraint_limits[j];
       const double margin = normalized(value, limit);
-      o << "  " << aggregate_name(c.of.aggregate) << " of " << c.of.metric << " <= "
-        << number(limit) << ": best " << number(value) << ", baseline "
+      o << "  " << aggregate_name(c.of.aggregate) << " of " << c.of.metric
+        << " <= " << number(limit) << ": best " << number(value) << ", baseline "
         << number(base.constraint_values[j])
         << (margin > kFeasibilityTolerance ? "  VIOLATED"
                                            : (margin > -1e-3 ? "  active" : "  inactive"))
         << "\n";
     }
   }
-  o << "\nCases (objective metric " << study.objective.metric << "), worst first at the best design:\n";
+  o << "\nCases (objective metric " << study.objective.metric
+    << "), worst first at the best design:\n";
   std::vector<std::size_t> order(study.cases.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   auto value = [](const PointEvaluation& p, std::size_t k) {
@@ -338,9 +342,9 @@ std::string StudySummary::full_report(const Study& study) const {
   }
   o << "\nEvaluations: " << history.size() << " design points (" << driver_evaluations
     << " requested by the driver), " << statistics.case_runs << " transients run, "
-    << statistics.reused_runs << " taken from the record, " << statistics.failed_runs
-    << " failed; " << number(statistics.run_time_s, 4) << " s in transients, "
-    << number(wall_time_s, 4) << " s wall time\n";
+    << statistics.reused_runs << " taken from the record, " << statistics.failed_runs << " failed; "
+    << number(statistics.run_time_s, 4) << " s in transients, " << number(wall_time_s, 4)
+    << " s wall time\n";
   std::size_t listed = 0;
   for (std::size_t i = 0; i < history.size(); ++i) {
     for (std::size_t k = 0; k < history[i].cases.size(); ++k) {

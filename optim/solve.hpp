@@ -48,19 +48,19 @@ struct StudyProgress {
 };
 
 struct StudyOptions {
-  int threads = 1;                ///< Case evaluations in parallel.
-  std::filesystem::path record;   ///< Recorder file (DIR/study.sqlite); empty: none.
-  CaseRunner runner;              ///< Empty: transient_runner() (optim/transient_runner.hpp).
-  const std::atomic<bool>* cancel = nullptr;  ///< Ctrl-C: stop starting transients.
+  int threads = 1;               ///< Case evaluations in parallel.
+  std::filesystem::path record;  ///< Recorder file (DIR/study.sqlite); empty: none.
+  CaseRunner runner;             ///< Empty: transient_runner() (optim/transient_runner.hpp).
+  const std::atomic<bool>* cancel = nullptr;           ///< Ctrl-C: stop starting transients.
   std::function<void(const StudyProgress&)> progress;  ///< Serialized; may be empty.
 };
 
 struct StudySummary {
   DriverTermination termination = DriverTermination::kCompleted;
-  std::string message;                  ///< The driver's words, or the failure.
-  std::vector<PointEvaluation> history;  ///< Every distinct design point; [0] the baseline.
-  std::vector<PointValue> values;        ///< As the driver saw each (same order).
-  std::optional<std::size_t> best;       ///< Index into history.
+  std::string message;                    ///< The driver's words, or the failure.
+  std::vector<PointEvaluation> history;   ///< Every distinct design point; [0] the baseline.
+  std::vector<PointValue> values;         ///< As the driver saw each (same order).
+  std::optional<std::size_t> best;        ///< Index into history.
   std::vector<double> constraint_limits;  ///< Per metric constraint.
   long driver_evaluations = 0;            ///< Points the driver asked for (repeats included).
   EvaluatorStatistics statistics;

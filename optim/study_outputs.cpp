@@ -41,8 +41,7 @@ json case_json(const Study& study, const CaseOutcome& c) {
 std::optional<std::size_t> governing_case(const PointEvaluation& p) {
   std::optional<std::size_t> g;
   for (std::size_t k = 0; k < p.cases.size(); ++k) {
-    if (!p.cases[k].values.empty() &&
-        (!g || p.cases[k].values[0] > p.cases[*g].values[0])) {
+    if (!p.cases[k].values.empty() && (!g || p.cases[k].values[0] > p.cases[*g].values[0])) {
       g = k;
     }
   }
@@ -79,12 +78,13 @@ json constraints_json(const Study& study, const StudySummary& s, const PointEval
   json out = json::array();
   for (std::size_t j = 0; j < study.metric_constraints.size(); ++j) {
     const MetricConstraint& c = study.metric_constraints[j];
-    out.push_back({{"metric", c.of.metric},
-                   {"aggregate", aggregate_name(c.of.aggregate)},
-                   {"limit", s.constraint_limits[j]},
-                   {"best", best.constraint_values[j]},
-                   {"baseline", s.baseline().constraint_values[j]},
-                   {"status", constraint_status(best.constraint_values[j], s.constraint_limits[j])}});
+    out.push_back(
+        {{"metric", c.of.metric},
+         {"aggregate", aggregate_name(c.of.aggregate)},
+         {"limit", s.constraint_limits[j]},
+         {"best", best.constraint_values[j]},
+         {"baseline", s.baseline().constraint_values[j]},
+         {"status", constraint_status(best.constraint_values[j], s.constraint_limits[j])}});
   }
   return out;
 }
@@ -179,9 +179,8 @@ void write_cases(const Study& study, const StudySummary& s, const fs::path& file
   };
   for (std::size_t k = 0; k < study.cases.size(); ++k) {
     out << csv_field(study.cases[k].id) << "," << csv_field(study.cases[k].name) << ","
-        << cell(study.cases[k].weight) << ","
-        << (s.history.empty() ? "" : value(s.baseline(), k)) << ","
-        << (best ? value(*best, k) : "") << "\n";
+        << cell(study.cases[k].weight) << "," << (s.history.empty() ? "" : value(s.baseline(), k))
+        << "," << (best ? value(*best, k) : "") << "\n";
   }
   f.commit();
 }
@@ -191,11 +190,10 @@ void write_cases(const Study& study, const StudySummary& s, const fs::path& file
 void write_ready_to_run(const Study& study, const StudySummary& s, const fs::path& dir) {
   const PointEvaluation& best = s.history[*s.best];
   const DesignPoint point = patch(study, best.x);
-  write_file_atomic(dir / "optimum_rotor.json",
-                    with_absolute_paths(point.rotor, Document::kRotor,
-                                        study.rotor_file.parent_path())
-                            .dump(2) +
-                        "\n");
+  write_file_atomic(
+      dir / "optimum_rotor.json",
+      with_absolute_paths(point.rotor, Document::kRotor, study.rotor_file.parent_path()).dump(2) +
+          "\n");
   const std::size_t g = governing_case(best).value_or(0);
   json c = with_absolute_paths(point.cases[g], Document::kCase, study.case_file.parent_path());
   c["rotor"] = "optimum_rotor.json";
@@ -211,11 +209,11 @@ void write_study_outputs(const Study& study, const StudySummary& s, const fs::pa
   write_cases(study, s, dir / "cases.csv");
   if (s.best) write_ready_to_run(study, s, dir);
   const std::string title = incomplete_note.empty() ? study.name : study.name + " (incomplete)";
-  const std::string objective = std::string(aggregate_name(study.objective.aggregate ==
-                                                                     Aggregate::kEpigraph
-                                                                 ? Aggregate::kMax
-                                                                 : study.objective.aggregate)) +
-                                " of " + study.objective.metric;
+  const std::string objective =
+      std::string(aggregate_name(study.objective.aggregate == Aggregate::kEpigraph
+                                     ? Aggregate::kMax
+                                     : study.objective.aggregate)) +
+      " of " + study.objective.metric;
   write_file_atomic(dir / "convergence.gp", convergence_gnuplot_script(title, objective));
   write_file_atomic(dir / "cases.gp", cases_gnuplot_script(title, study.objective.metric));
   write_file_atomic(dir / "summary.txt", (incomplete_note.empty() ? "" : incomplete_note + "\n\n") +

@@ -325,12 +325,12 @@ Node driver_schema() {
       "algorithm", "The driver: an NLopt optimizer, Ipopt, or a design of experiments.",
       {
           {"nlopt_cobyla", nlopt("NLopt COBYLA: local, derivative-free, with constraints; a "
-                                  "worst case (max) is solved in its epigraph form.")},
+                                 "worst case (max) is solved in its epigraph form.")},
           {"nlopt_bobyqa", nlopt("NLopt BOBYQA: local, derivative-free, bounds only.")},
           {"nlopt_sbplx", nlopt("NLopt Sbplx (Subplex): local, derivative-free, bounds only.")},
           {"nlopt_direct_l", nlopt("NLopt DIRECT-L: global, deterministic, bounds only; ends on "
-                                    "xtol_rel or the budget (ftol_rel is not used: it would "
-                                    "end the global search in the first basin refined).")},
+                                   "xtol_rel or the budget (ftol_rel is not used: it would "
+                                   "end the global search in the first basin refined).")},
           {"nlopt_crs2_lm", nlopt("NLopt CRS2 with local mutation: global, seeded.")},
           {"nlopt_isres", nlopt("NLopt ISRES: global, seeded, with constraints.")},
           {"nlopt_mlsl",

@@ -37,7 +37,8 @@ CaseRunner transient_runner(const Study& study) {
   const std::string label = study.file.string();
   return [rotor_dir, case_dir, label](const json& rotor_doc, const json& doc) {
     auto rotor = std::make_shared<const rotor::Rotor>(rotor::rotor_from_json(rotor_doc, rotor_dir));
-    auto c = std::make_shared<analysis::Case>(analysis::case_from_json(doc, case_dir, label, *rotor));
+    auto c =
+        std::make_shared<analysis::Case>(analysis::case_from_json(doc, case_dir, label, *rotor));
     const environment::EnvironmentSpec spec =
         environment::environment_spec_from_case(doc, case_dir, label);
     c->environment = std::make_shared<const environment::ShipEnvironment>(

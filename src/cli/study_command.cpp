@@ -120,8 +120,8 @@ std::function<void(const optim::StudyProgress&)> progress_line(std::ostream& err
 
 int exit_code(const optim::StudySummary& s) {
   if (s.success()) return kExitOk;
-  const bool invalid = !s.history.empty() && s.termination ==
-                                                 optim::DriverTermination::kEvaluationFailed &&
+  const bool invalid = !s.history.empty() &&
+                       s.termination == optim::DriverTermination::kEvaluationFailed &&
                        s.history.back().invalid_design;
   return invalid ? kExitBadInput : kExitFailed;
 }
@@ -129,10 +129,10 @@ int exit_code(const optim::StudySummary& s) {
 void print_outcome(const optim::Study& study, const optim::StudySummary& s, const fs::path& out,
                    bool drawn, std::ostream& os, std::ostream& err) {
   os << study.name << "\n  " << s.one_line(study) << "\n"
-     << "  results: " << (out / "optimum.json").string() << ", "
-     << (out / "summary.txt").string() << ", " << (out / "history.csv").string() << "\n"
-     << "  plots: " << (out / "convergence.svg").string() << ", "
-     << (out / "cases.svg").string() << (drawn ? "" : " (not drawn)") << "\n";
+     << "  results: " << (out / "optimum.json").string() << ", " << (out / "summary.txt").string()
+     << ", " << (out / "history.csv").string() << "\n"
+     << "  plots: " << (out / "convergence.svg").string() << ", " << (out / "cases.svg").string()
+     << (drawn ? "" : " (not drawn)") << "\n";
   if (s.success()) return;
   err << "bladesail study: exit " << exit_code(s) << ": " << optim::termination_name(s.termination)
       << (s.message.empty() ? "" : ": " + s.message);
@@ -147,8 +147,8 @@ int run_study(const Options& o, const Streams& io) {
   check_record(record, o.resume, "study", "study", io.err);
   prepare_output_dir(out, "--out");
   check_definition(study, o, io.err);
-  for (const char* stale : {"convergence.svg", "cases.svg", "convergence_gnuplot.log",
-                            "cases_gnuplot.log"}) {
+  for (const char* stale :
+       {"convergence.svg", "cases.svg", "convergence_gnuplot.log", "cases_gnuplot.log"}) {
     std::error_code ec;
     fs::remove(out / stale, ec);
   }
@@ -158,14 +158,16 @@ int run_study(const Options& o, const Streams& io) {
   options.record = record;
   options.cancel = handlers.token();
   const bool tty = &io.err == &std::cerr && isatty(fileno(stderr)) && !o.json;
-  if (tty || o.interrupt_after > 0) options.progress = progress_line(io.err, tty, o.interrupt_after);
+  if (tty || o.interrupt_after > 0)
+    options.progress = progress_line(io.err, tty, o.interrupt_after);
   const optim::StudySummary s = optim::solve(study, options);
   if (tty) io.err << "\n";
   const bool interrupted = s.termination == optim::DriverTermination::kInterrupted;
   const std::string note =
       interrupted ? "INCOMPLETE: interrupted; resume with " + resume_command(o) : "";
   optim::write_study_outputs(study, s, out, note);
-  const bool drawn = s.best && draw_plot(out, "convergence.gp", "convergence.svg", "study", io.err) &&
+  const bool drawn = s.best &&
+                     draw_plot(out, "convergence.gp", "convergence.svg", "study", io.err) &&
                      draw_plot(out, "cases.gp", "cases.svg", "study", io.err);
   if (o.json) {
     io.out << optim::optimum_json(study, s).dump(2) << "\n";
@@ -186,9 +188,10 @@ int run_study(const Options& o, const Streams& io) {
 
 void add_study_command(CLI::App& app, const Streams& io, Action& action) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand(
-      "study", "Design study (optimization or design of experiments): DIR/optimum.json, "
-               "history.csv, summary.txt, plots");
+  CLI::App* cmd =
+      app.add_subcommand("study",
+                         "Design study (optimization or design of experiments): DIR/optimum.json, "
+                         "history.csv, summary.txt, plots");
   cmd->add_option("study", o->file, "Study file (kind \"study\")")->required();
   cmd->add_option("--out", o->out, "Output folder (created if missing)")->required();
   cmd->add_flag("--json", o->json, "Print optimum.json on stdout");

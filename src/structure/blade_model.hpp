@@ -202,6 +202,7 @@ double centrifugal_moment(const rotor::Blade& blade, double r_m, double radius_m
 /// own rows: max(|tip flap|, |tip lag|) / R and |hinge angle| of the hinges
 /// present (rad). Dimensionless.
 double deflection_measure(double tip_flap_m, double tip_lag_m, double radius_m,
-                          std::optional<double> flap_hinge_rad, std::optional<double> lag_hinge_rad);
+                          std::optional<double> flap_hinge_rad,
+                          std::optional<double> lag_hinge_rad);
 
 }  // namespace bladesail::structure

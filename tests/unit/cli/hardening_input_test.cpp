@@ -22,12 +22,12 @@
 
 #include "aero/airfoil.hpp"
 #include "analysis/shol.hpp"
+#include "cli/app.hpp"
 #include "core/csv_table.hpp"
+#include "core/json_file.hpp"
 #include "environment/environment_loader.hpp"
 #include "operation/operation_loader.hpp"
 #include "rotor/rotor.hpp"
-#include "cli/app.hpp"
-#include "core/json_file.hpp"
 
 namespace bladesail::cli {
 namespace {
@@ -69,7 +69,6 @@ std::string abs(const fs::path& p) { return fs::absolute(p).lexically_normal().s
 
 class HardeningInputTest : public bladesail::testing::ScratchDirTest {
  protected:
-
   fs::path write_text(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
@@ -107,7 +106,6 @@ class HardeningInputTest : public bladesail::testing::ScratchDirTest {
     EXPECT_NE(r.err.find(where), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
   }
-
 };
 
 TEST_F(HardeningInputTest, NumberOutOfDoubleRangeExitsTwoWithLineAndColumn) {

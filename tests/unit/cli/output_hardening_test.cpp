@@ -31,7 +31,6 @@ bool have_gnuplot() { return run_process({"gnuplot", {"--version"}, {}, {}, {}})
 
 class OutputTest : public bladesail::testing::ScratchDirTest {
  protected:
-
 };
 
 // ------------------------------------------------------------ exceptions

@@ -32,7 +32,6 @@ using testing::run_cli;
 
 class SholResumeTest : public bladesail::testing::ScratchDirTest {
  protected:
-
   /// Two directions and two initial azimuths: a 0 kt pass of 2 transients,
   /// then passes of 4 (an interruption can fall inside a pass).
   fs::path shol(const std::string& file, const json& edits = json::object()) {
@@ -40,7 +39,6 @@ class SholResumeTest : public bladesail::testing::ScratchDirTest {
     e.merge_patch(edits);
     return testing::write_tiny_shol(dir_, file, "s", e);
   }
-
 };
 
 json read_json(const fs::path& file) { return json::parse(read_text(file)); }

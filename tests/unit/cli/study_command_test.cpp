@@ -23,28 +23,27 @@ using testing::run_cli;
 
 class StudyCommandTest : public bladesail::testing::ScratchDirTest {
  protected:
-
   /// A study of the tiny case's constant collective over two wind speeds, a
   /// 3-level full factorial (0, 2, 4 deg; the baseline 2 deg is one of them).
   fs::path study(const json& edits = json::object()) {
     const fs::path c = testing::write_tiny_case(dir_, "case.json");
-    json s{{"kind", "study"},
-           {"name", "tiny <study> & \"quotes\""},
-           {"case", c.string()},
-           {"design_variables",
-            json::array({{{"name", "collective"},
-                          {"targets", json::array({{{"document", "case"},
-                                                    {"pointer", "/controls/collective_deg"}}})},
-                          {"lower", 0.0},
-                          {"upper", 4.0}}})},
-           {"cases", {{"wind_speeds_kt", {10.0, 20.0}}}},
-           {"objective", {{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}}},
-           {"driver", {{"algorithm", "doe_full_factorial"}, {"levels", 3}, {"max_evaluations", 10}}}};
+    json s{
+        {"kind", "study"},
+        {"name", "tiny <study> & \"quotes\""},
+        {"case", c.string()},
+        {"design_variables",
+         json::array({{{"name", "collective"},
+                       {"targets", json::array({{{"document", "case"},
+                                                 {"pointer", "/controls/collective_deg"}}})},
+                       {"lower", 0.0},
+                       {"upper", 4.0}}})},
+        {"cases", {{"wind_speeds_kt", {10.0, 20.0}}}},
+        {"objective", {{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}}},
+        {"driver", {{"algorithm", "doe_full_factorial"}, {"levels", 3}, {"max_evaluations", 10}}}};
     s.merge_patch(edits);
     std::ofstream(dir_ / "study.json") << s.dump(1);
     return dir_ / "study.json";
   }
-
 };
 
 json read_json(const fs::path& f) { return json::parse(read_text(f)); }
@@ -77,8 +76,8 @@ TEST_F(StudyCommandTest, WritesItsOutputsAndTheOptimumRunsAsACase) {
   EXPECT_EQ(o["objective"]["best"].get<double>(), smallest);
   EXPECT_EQ(o["objective"]["baseline"].get<double>() >= smallest, true);
   // The ready-to-run governing case reproduces the study's value exactly.
-  const auto run = run_cli({"run", (out / "optimum_case.json").string(), "--out",
-                            (dir_ / "rerun").string()});
+  const auto run =
+      run_cli({"run", (out / "optimum_case.json").string(), "--out", (dir_ / "rerun").string()});
   ASSERT_EQ(run.code, 0) << run.err;
   const json m = read_json(dir_ / "rerun" / "metrics.json");
   EXPECT_EQ(m["max_down_tip_pct_R"].get<double>(), o["objective"]["best"].get<double>());
@@ -142,18 +141,19 @@ TEST_F(StudyCommandTest, AbortPolicyExitsOneWithTheFailedCaseAndItsReason) {
   const json edits = {
       {"design_variables",
        json::array({{{"name", "spot_x"},
-                     {"targets", json::array({{{"document", "case"},
-                                               {"pointer", "/ship/landing_spot_x_m"}}})},
+                     {"targets",
+                      json::array({{{"document", "case"}, {"pointer", "/ship/landing_spot_x_m"}}})},
                      {"lower", -8.0},
                      {"upper", 0.0},
                      {"initial", -8.0}}})},
       {"driver", {{"algorithm", "doe_full_factorial"}, {"levels", 2}, {"max_evaluations", 10}}}};
   const fs::path s = study(edits);
   json c = read_json(dir_ / "case.json");
-  c["airwake"] = {{"type", "gridded"},
-                  {"file", (testing::kSourceRoot / "data/airwakes/frigate_illustrative.csv").string()},
-                  {"spot", 1},
-                  {"out_of_grid", "error"}};
+  c["airwake"] = {
+      {"type", "gridded"},
+      {"file", (testing::kSourceRoot / "data/airwakes/frigate_illustrative.csv").string()},
+      {"spot", 1},
+      {"out_of_grid", "error"}};
   c["ship"] = {{"landing_spot_x_m", -8.0}, {"landing_spot_y_m", 0.0}, {"hub_height_m", 5.0}};
   std::ofstream(dir_ / "case.json") << c.dump(1);
   const fs::path out = dir_ / "out";

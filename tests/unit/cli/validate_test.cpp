@@ -34,7 +34,6 @@ RunResult run_cli(const std::vector<std::string>& args) {
 /// A scratch folder per test, removed afterwards.
 class ValidateTest : public bladesail::testing::ScratchDirTest {
  protected:
-
   /// The bundled baseline rotor with its relative paths made absolute.
   json baseline_rotor() const {
     json doc = read_json_file(kRoot / "data/rotors/baseline.json");
@@ -56,7 +55,6 @@ class ValidateTest : public bladesail::testing::ScratchDirTest {
   fs::path write(const std::string& name, const json& doc) const {
     return write_text(name, doc.dump(2));
   }
-
 };
 
 TEST_F(ValidateTest, EveryBundledJsonFileIsValid) {

@@ -29,7 +29,6 @@ std::string read_text(const fs::path& file) {
 
 class OutputFileTest : public bladesail::testing::ScratchDirTest {
  protected:
-
   /// The names in dir_, to see that no temporary file was left behind.
   std::vector<std::string> names() const {
     std::vector<std::string> n;
@@ -50,7 +49,6 @@ class OutputFileTest : public bladesail::testing::ScratchDirTest {
     }
     return "";
   }
-
 };
 
 TEST_F(OutputFileTest, ReplacesTheTargetWithTheNewBytes) {

@@ -43,7 +43,7 @@ TEST(Aggregate, KreisselmeierSteinhauserLiesWithinItsBoundsAndTendsToTheMax) {
 
 TEST(Aggregate, CvarIsTheMeanOfTheWorstShareOfTheWeight) {
   // Sorted: 14 (w 1), 12 (w 2), 10 (w 1); total 4.
-  EXPECT_DOUBLE_EQ(aggregate(of(Aggregate::kCvar, 0.0, 0.0), kValues), 12.0);  // the mean
+  EXPECT_DOUBLE_EQ(aggregate(of(Aggregate::kCvar, 0.0, 0.0), kValues), 12.0);   // the mean
   EXPECT_DOUBLE_EQ(aggregate(of(Aggregate::kCvar, 0.0, 0.75), kValues), 14.0);  // tail weight 1
   // α = 0.5: tail weight 2 = 14 (w 1) + half of 12's weight → (14 + 12) / 2.
   EXPECT_DOUBLE_EQ(aggregate(of(Aggregate::kCvar, 0.0, 0.5), kValues), 13.0);

@@ -9,10 +9,9 @@ using nlohmann::json;
 
 CaseRunner analytic_runner(AnalyticFunction down, AnalyticFunction up, std::atomic<long>* runs) {
   return [down, up, runs](const json& /*rotor*/, const json& c) {
-    const AnalyticPoint p{c["wind"]["speed_kt"].get<double>() / 10.0,
-                          c["wind"]["direction_deg"].get<double>() / 10.0,
-                          c["initial_azimuth_deg"].get<double>(),
-                          c["solver"]["azimuth_step_deg"].get<double>()};
+    const AnalyticPoint p{
+        c["wind"]["speed_kt"].get<double>() / 10.0, c["wind"]["direction_deg"].get<double>() / 10.0,
+        c["initial_azimuth_deg"].get<double>(), c["solver"]["azimuth_step_deg"].get<double>()};
     PreparedCase prepared;
     prepared.dependencies = json::object();
     prepared.run = [down, up, runs, p] {
@@ -36,10 +35,11 @@ CaseRunner analytic_runner(AnalyticFunction down, AnalyticFunction up, std::atom
 json analytic_study(const json& driver, const std::string& aggregate, const json& cases) {
   const std::filesystem::path root = BLADESAIL_SOURCE_DIR;
   auto variable = [](const char* name, const char* pointer) {
-    return json{{"name", name},
-                {"targets", json::array({{{"document", "case"}, {"pointer", pointer}, {"factor", 10.0}}})},
-                {"lower", 0.0},
-                {"upper", 4.0}};
+    return json{
+        {"name", name},
+        {"targets", json::array({{{"document", "case"}, {"pointer", pointer}, {"factor", 10.0}}})},
+        {"lower", 0.0},
+        {"upper", 4.0}};
   };
   json s{{"kind", "study"},
          {"name", "analytic"},

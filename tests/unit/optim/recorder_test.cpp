@@ -26,7 +26,6 @@ using nlohmann::json;
 
 class RecorderTest : public bladesail::testing::ScratchDirTest {
  protected:
-
 };
 
 RecordedEvaluation completed(const std::string& key) {

@@ -26,13 +26,11 @@ using testing::AnalyticPoint;
 
 class SolveTest : public bladesail::testing::ScratchDirTest {
  protected:
-
   Study load(const json& doc) {
     const fs::path file = dir_ / "study.json";
     std::ofstream(file) << doc.dump(2);
     return load_study(file);
   }
-
 };
 
 json local(const std::string& algorithm, long budget = 400) {
@@ -75,12 +73,14 @@ TEST_F(SolveTest, WorstCaseOptimumOfCobylaOnTheMaxAndIpoptOnTheEpigraphAgree) {
   const json cases = {{"initial_azimuths_deg", {0.0, 180.0}}};
   StudyOptions o;
   o.runner = testing::analytic_runner(two_wells);
-  const StudySummary cobyla = solve(load(testing::analytic_study(local("nlopt_cobyla"), "max", cases)), o);
-  const StudySummary ipopt = solve(
-      load(testing::analytic_study({{"algorithm", "ipopt"}, {"max_evaluations", 400}, {"tol", 1e-8},
-                                    {"fd_step_over_scale", 1e-6}},
-                                   "epigraph", cases)),
-      o);
+  const StudySummary cobyla =
+      solve(load(testing::analytic_study(local("nlopt_cobyla"), "max", cases)), o);
+  const StudySummary ipopt = solve(load(testing::analytic_study({{"algorithm", "ipopt"},
+                                                                 {"max_evaluations", 400},
+                                                                 {"tol", 1e-8},
+                                                                 {"fd_step_over_scale", 1e-6}},
+                                                                "epigraph", cases)),
+                                   o);
   for (const StudySummary* s : {&cobyla, &ipopt}) {
     ASSERT_TRUE(s->success()) << s->message;
     EXPECT_NEAR(best_x(*s)[0], 2.0, 1e-3);

@@ -53,7 +53,6 @@ json minimal_study(const std::string& rotor = kH46, const std::string& base_case
 
 class StudyTest : public bladesail::testing::ScratchDirTest {
  protected:
-
   fs::path write(const std::string& name, const json& doc) const {
     const fs::path file = dir_ / name;
     std::ofstream(file) << doc.dump(2);
@@ -85,7 +84,6 @@ class StudyTest : public bladesail::testing::ScratchDirTest {
     if (!turbulence.is_null()) c["turbulence"] = turbulence;
     return write("case.json", c);
   }
-
 };
 
 /// The issue at `pointer`; fails the test if there is none.

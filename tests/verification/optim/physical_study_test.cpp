@@ -42,16 +42,15 @@ TEST(PhysicalStudy, AStrongerFlapDamperAlwaysHelpsSoTheOptimumIsItsUpperBound) {
   // (13.6 %R at 0, 10.2 at 1, 8.8 at 2: a full-factorial probe), so the
   // optimum is the upper bound whatever the path to it.
   const Study study = write_and_load(
-      "damper",
-      {{"kind", "study"},
-       {"name", "flap damper to its bound"},
-       {"rotor", (kRoot / "data/rotors/h46_flap_damper.json").string()},
-       {"case", (kRoot / "studies/examples/h46_engage_linear.json").string()},
-       {"design_variables", json::array({variable("damper", "rotor",
-                                                  "/hub/flap_damper/lag_damper_multiple", 0.0,
-                                                  2.0, 1.0)})},
-       {"objective", {{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}}},
-       {"driver", {{"algorithm", "nlopt_bobyqa"}, {"max_evaluations", 30}}}});
+      "damper", {{"kind", "study"},
+                 {"name", "flap damper to its bound"},
+                 {"rotor", (kRoot / "data/rotors/h46_flap_damper.json").string()},
+                 {"case", (kRoot / "studies/examples/h46_engage_linear.json").string()},
+                 {"design_variables",
+                  json::array({variable("damper", "rotor", "/hub/flap_damper/lag_damper_multiple",
+                                        0.0, 2.0, 1.0)})},
+                 {"objective", {{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}}},
+                 {"driver", {{"algorithm", "nlopt_bobyqa"}, {"max_evaluations", 30}}}});
   StudyOptions o;
   o.threads = 2;
   const StudySummary s = solve(study, o);
@@ -69,30 +68,31 @@ TEST(PhysicalStudy, AStrongerFlapDamperAlwaysHelpsSoTheOptimumIsItsUpperBound) {
 /// case has a shallow minimum near -0.74 deg where the governing case
 /// switches: no place for a gradient method with finite differences.)
 json collective_study(const json& driver, const std::string& aggregate) {
-  return {{"kind", "study"},
-          {"name", "collective against two winds"},
-          {"case", (kRoot / "studies/examples/h46_engage_linear.json").string()},
-          {"design_variables", json::array({variable("collective", "case",
-                                                     "/controls/collective_deg", -4.0, 2.0, -3.0)})},
-          {"cases", {{"wind_directions_deg", {300.0, 30.0}}}},
-          {"objective", {{"metric", "max_down_tip_pct_R"}, {"aggregate", aggregate}}},
-          {"constraints_on_metrics",
-           json::array({{{"metric", "max_up_tip_pct_R"}, {"aggregate", aggregate}, {"at_most", 5.0}}})},
-          {"driver", driver}};
+  return {
+      {"kind", "study"},
+      {"name", "collective against two winds"},
+      {"case", (kRoot / "studies/examples/h46_engage_linear.json").string()},
+      {"design_variables",
+       json::array({variable("collective", "case", "/controls/collective_deg", -4.0, 2.0, -3.0)})},
+      {"cases", {{"wind_directions_deg", {300.0, 30.0}}}},
+      {"objective", {{"metric", "max_down_tip_pct_R"}, {"aggregate", aggregate}}},
+      {"constraints_on_metrics",
+       json::array({{{"metric", "max_up_tip_pct_R"}, {"aggregate", aggregate}, {"at_most", 5.0}}})},
+      {"driver", driver}};
 }
 
 TEST(PhysicalStudy, CobylaOnTheWorstCaseAndIpoptOnTheEpigraphAgree) {
   StudyOptions o;
   o.threads = 2;
   const StudySummary cobyla = solve(
-      write_and_load("cobyla", collective_study({{"algorithm", "nlopt_cobyla"},
-                                                 {"max_evaluations", 40},
-                                                 {"xtol_rel", 1e-3}},
-                                                "max")),
+      write_and_load(
+          "cobyla",
+          collective_study(
+              {{"algorithm", "nlopt_cobyla"}, {"max_evaluations", 40}, {"xtol_rel", 1e-3}}, "max")),
       o);
   const StudySummary ipopt = solve(
-      write_and_load("ipopt", collective_study({{"algorithm", "ipopt"}, {"max_evaluations", 40}},
-                                               "epigraph")),
+      write_and_load(
+          "ipopt", collective_study({{"algorithm", "ipopt"}, {"max_evaluations", 40}}, "epigraph")),
       o);
   for (const StudySummary* s : {&cobyla, &ipopt}) {
     ASSERT_TRUE(s->history.size() > 1);
