@@ -529,6 +529,12 @@ SholProblem load_shol(const std::filesystem::path& file) {
   check_sweep(p.search, file.string());
   p.warnings = check_work(p.rotor, p.base, p.solver, p.search.max_speed_kt, false, file.string());
   p.provenance = provenance_of(in.source, "shol", doc, p.rotor, p.base, p.environment);
+  try {
+    p.prepared = prepare_rotor(p.rotor, start_collective_rad(p.base), p.solver);
+  } catch (const std::exception&) {
+    // A model that cannot be built fails each transient with its reason
+    // (evaluate() prepares its own), as before the preparation was shared.
+  }
   return p;
 }
 
@@ -549,7 +555,11 @@ CaseMeasures SholProblem::evaluate(const SholCase& sc) const {
   try {
     SolverOptions o = solver;
     o.threads = 1;
-    return measures_of(simulate(rotor, case_for(sc), o));
+    const Case c = case_for(sc);
+    if (prepared && prepared->key() == preparation_key(rotor, start_collective_rad(c), o)) {
+      return measures_of(simulate(*prepared, rotor, c, o));
+    }
+    return measures_of(simulate(rotor, c, o));
   } catch (const std::exception& e) {
     CaseMeasures m;
     m.ok = false;

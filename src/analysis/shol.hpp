@@ -43,6 +43,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/prepared_rotor.hpp"
 #include "analysis/simulate.hpp"
 
 namespace bladesail::analysis {
@@ -182,7 +183,8 @@ SholResult run_shol(const SholSearch& search, const SholCriteria& criteria,
 enum class FailurePolicy { kFail, kReport };
 
 /// A SHOL file read and checked: the rotor, the case without its wind, the
-/// environment data (read once) and the sweep settings.
+/// environment data (read once), the rotor's preparation (built once, shared
+/// read-only by every transient) and the sweep settings.
 struct SholProblem {
   std::string name;
   std::filesystem::path file;
@@ -196,6 +198,12 @@ struct SholProblem {
   FailurePolicy failure_policy = FailurePolicy::kFail;
   Provenance provenance;              ///< Files read and completed documents.
   std::vector<std::string> warnings;  ///< Checks that passed with a caveat (work_limits.hpp).
+  /// The model and mode sets of `rotor` at the start collective of `base`
+  /// for `solver` (prepared_rotor.hpp): every wind, azimuth and seed shares
+  /// them. evaluate() uses it while its key matches rotor, base and solver,
+  /// and prepares its own otherwise (a rotor edited in memory no longer
+  /// matches its document: reset this to null after such an edit).
+  std::shared_ptr<const PreparedRotor> prepared;
 
   /// The case of one transient (wind, initial azimuth, seed). Throws
   /// InputError if the airwake data cannot serve that wind.

@@ -13,6 +13,7 @@
 #include "aero/quasi_steady.hpp"
 #include "analysis/case_schema.hpp"
 #include "analysis/initial_state.hpp"
+#include "analysis/prepared_rotor.hpp"
 #include "analysis/torque_coupling.hpp"
 #include "analysis/work_limits.hpp"
 #include "core/error.hpp"
@@ -93,15 +94,18 @@ InitialCondition initial_condition_from_json(const json& doc, operation::Operati
 }
 
 Case case_from_json(const json& doc, const std::filesystem::path& base_dir,
-                    const std::filesystem::path& file, const rotor::Rotor& rotor) {
+                    const std::filesystem::path& file, const rotor::Rotor& rotor,
+                    const DataReaders& readers) {
   Case c;
   c.name = doc["name"];
   c.file = file;
-  c.operation =
-      operation::operation_from_case(doc, base_dir, rotor.hub.rotor_speed_rad_per_s, file.string());
+  c.operation = operation::operation_from_case(doc, base_dir, rotor.hub.rotor_speed_rad_per_s,
+                                               file.string(), readers.profiles);
   c.atmosphere = environment::atmosphere_from_json(doc["atmosphere"]);
   c.aero = aero_model_from_json(doc["aero"]);
-  c.airfoil = std::make_shared<const aero::Airfoil>(aero::load_airfoil(rotor.blade.airfoil));
+  c.airfoil = readers.airfoil
+                  ? readers.airfoil(rotor.blade.airfoil)
+                  : std::make_shared<const aero::Airfoil>(aero::load_airfoil(rotor.blade.airfoil));
   c.initial = initial_condition_from_json(doc, c.operation.type);
   return c;
 }
@@ -128,22 +132,33 @@ Provenance provenance_of(const SourceFile& file, const std::string& kind, const 
   return p;
 }
 
+CaseInputs case_inputs_from_json(const json& doc, const std::filesystem::path& base_dir,
+                                 const std::filesystem::path& file, const rotor::Rotor& rotor,
+                                 const DataReaders& readers) {
+  CaseInputs in;
+  in.c = case_from_json(doc, base_dir, file, rotor, readers);
+  in.environment =
+      environment::environment_spec_from_case(doc, base_dir, file.string(), readers.environment);
+  in.c.environment = std::make_shared<const environment::ShipEnvironment>(in.environment.build(
+      environment::wind_from_json(doc["wind"]), turning_of(rotor), rotor.hub.radius_m));
+  in.c.history_rate_hz = doc["output"]["history_rate_hz"];
+  in.solver = validated_solver(doc, file.string());
+  in.warnings = check_work(rotor, in.c, in.solver, doc["wind"]["speed_kt"].get<double>(), true,
+                           file.string());
+  return in;
+}
+
 LoadedCase load_case(const std::filesystem::path& file) {
   const schema::Context context = schema::context_for_file(file);
   const JsonInput in = read_json_input(file);
   const json doc = schema::complete(in.value, case_schema(), context);
   LoadedCase out;
   out.rotor = rotor::load_rotor(context.base_dir / doc["rotor"].get<std::string>());
-  out.c = case_from_json(doc, context.base_dir, file, out.rotor);
-  const environment::EnvironmentSpec spec =
-      environment::environment_spec_from_case(doc, context.base_dir, file.string());
-  out.c.environment = std::make_shared<const environment::ShipEnvironment>(spec.build(
-      environment::wind_from_json(doc["wind"]), turning_of(out.rotor), out.rotor.hub.radius_m));
-  out.c.history_rate_hz = doc["output"]["history_rate_hz"];
-  out.solver = validated_solver(doc, file.string());
-  out.warnings = check_work(out.rotor, out.c, out.solver, doc["wind"]["speed_kt"].get<double>(),
-                            true, file.string());
-  out.provenance = provenance_of(in.source, "case", doc, out.rotor, out.c, spec);
+  CaseInputs parts = case_inputs_from_json(doc, context.base_dir, file, out.rotor);
+  out.c = std::move(parts.c);
+  out.solver = parts.solver;
+  out.warnings = std::move(parts.warnings);
+  out.provenance = provenance_of(in.source, "case", doc, out.rotor, out.c, parts.environment);
   return out;
 }
 
@@ -218,7 +233,8 @@ struct SectionModels {
   }
 };
 
-/// What every blade of one case shares, built once per simulate() call.
+/// What every blade of one case shares: the rotor's preparation (model, modal
+/// basis; prepared_rotor.hpp) and the case's section models.
 struct Prepared {
   const structure::BladeModel& model;
   const SectionModels& sections;
@@ -392,26 +408,35 @@ Result torque_driven(const rotor::Rotor& rotor, const Case& c, const SolverOptio
 
 }  // namespace
 
-Result simulate(const rotor::Rotor& rotor, const Case& c, const SolverOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  structure::StructureOptions so;
-  so.collective_rad = c.operation.controls.at(0.0, 0.0).collective_rad;
-  const structure::BladeModel model(rotor, so);
-  const SectionModels sections(c);
-  std::optional<dynamics::ModalBasis> basis;
-  if (options.space != SolutionSpace::kFull) {
-    basis = dynamics::build_modal_basis(
-        model, options.modal_reference_fraction * rotor.hub.rotor_speed_rad_per_s, options.modes,
-        options.space == SolutionSpace::kModalSwapping,
-        dynamics::strip_stations(rotor, options.aero_stations));
-  }
-  const Prepared prepared{model, sections, basis ? &*basis : nullptr};
+namespace {
+
+Result run_prepared(const rotor::Rotor& rotor, const Case& c, const SolverOptions& options,
+                    const PreparedRotor& prepared_rotor,
+                    std::chrono::steady_clock::time_point start) {
+  const SectionModels sections(c);  // Per case (airfoil, aerodynamic model), cheap.
+  const Prepared prepared{prepared_rotor.model(), sections, prepared_rotor.basis()};
   Result r = c.operation.drivetrain ? torque_driven(rotor, c, options, prepared)
                                     : assemble(run_blades(rotor, c, options, prepared), c,
                                                rotor.hub.rotor_speed_rad_per_s);
   r.statistics.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
+}
+
+}  // namespace
+
+Result simulate(const rotor::Rotor& rotor, const Case& c, const SolverOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  // Unkeyed: this call's own, for any Rotor (also one edited in memory).
+  const PreparedRotor prepared(rotor, start_collective_rad(c), options, "");
+  return run_prepared(rotor, c, options, prepared, start);
+}
+
+Result simulate(const PreparedRotor& prepared, const rotor::Rotor& rotor, const Case& c,
+                const SolverOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  prepared.check(rotor, start_collective_rad(c), options);
+  return run_prepared(rotor, c, options, prepared, start);
 }
 
 // ------------------------------------------------------------------ reporting
@@ -491,8 +516,8 @@ void History::write_csv(const std::filesystem::path& file) const {
     line.clear();
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (i) line += ',';
-      const auto r = std::to_chars(number, number + sizeof number, row[i],
-                                   std::chars_format::general, 8);
+      const auto r =
+          std::to_chars(number, number + sizeof number, row[i], std::chars_format::general, 8);
       line.append(number, r.ptr);
     }
     line += '\n';

@@ -5,12 +5,14 @@
 // simulate() is a pure function: no globals, no hidden caches, deterministic
 // (blades are independent with a fixed hub and may run on several threads;
 // results are bitwise the same at any thread count). Expensive derived data
-// (the blade finite element model) are built once per call; a caller sweeping
-// many cases on one rotor may build them once and share them read-only
-// (PreparedRotor).
+// (the blade finite element model, the mode sets) are built once per call; a
+// caller sweeping many cases on one rotor builds them once and shares them
+// read-only (analysis/prepared_rotor.hpp), and a study reads each data file
+// once (analysis/input_cache.hpp, through DataReaders).
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,7 +38,7 @@ struct SolverOptions {
   SolutionSpace space = SolutionSpace::kModal;
   dynamics::EventDriverOptions driver;
   int modes = 8;
-  int aero_stations = 10;  ///< Modal spaces: Gauss points over the aerodynamic span.
+  int aero_stations = 10;                 ///< Modal spaces: Gauss points over the aerodynamic span.
   double modal_reference_fraction = 1.0;  ///< Ω_ref/Ω₀ of the mode sets.
   int threads = 1;                        ///< Blades run in parallel on up to this many threads.
   /// Empty if valid, else what is wrong.
@@ -85,11 +87,23 @@ AeroModel aero_model_from_json(const nlohmann::json& aero);
 /// The environment module's turning direction for a rotor.
 environment::Turning turning_of(const rotor::Rotor& rotor);
 
+/// Where the case loaders get the data files a case refers to, by resolved
+/// path: empty members read the disk on every call; a study's InputCache
+/// (analysis/input_cache.hpp) serves each file once.
+struct DataReaders {
+  std::function<std::shared_ptr<const aero::Airfoil>(const std::filesystem::path&)> airfoil;
+  environment::EnvironmentFiles environment;  ///< Airwake data, turbulence spectra.
+  CsvReader profiles;                         ///< Tabulated rotor speed profiles.
+};
+
 /// The parts of a completed case or SHOL document they share (name,
 /// operation, atmosphere, aerodynamics, the rotor's airfoil, initial
-/// condition); the environment and outputs are the caller's.
+/// condition); the environment and outputs are the caller's. Only the
+/// rotor's full speed and airfoil path are read (a case file's "rotor" key,
+/// the path of its rotor file, is not: the caller has loaded the rotor).
 Case case_from_json(const nlohmann::json& doc, const std::filesystem::path& base_dir,
-                    const std::filesystem::path& file, const rotor::Rotor& rotor);
+                    const std::filesystem::path& file, const rotor::Rotor& rotor,
+                    const DataReaders& readers = {});
 /// The "solver" block of a completed document, validated (InputError at /solver).
 SolverOptions validated_solver(const nlohmann::json& doc, const std::string& file);
 
@@ -99,6 +113,21 @@ SolverOptions validated_solver(const nlohmann::json& doc, const std::string& fil
 Provenance provenance_of(const SourceFile& file, const std::string& kind,
                          const nlohmann::json& completed, const rotor::Rotor& rotor, const Case& c,
                          const environment::EnvironmentSpec& environment);
+
+/// A completed case document made ready to run on `rotor`: the case with
+/// its environment built for the case's wind, the validated solver settings,
+/// the environment data (for provenance) and the work checks' warnings.
+/// Throws InputError naming `file` and the JSON pointer, or a data file.
+struct CaseInputs {
+  Case c;
+  SolverOptions solver;
+  environment::EnvironmentSpec environment;
+  std::vector<std::string> warnings;
+};
+CaseInputs case_inputs_from_json(const nlohmann::json& completed_case,
+                                 const std::filesystem::path& base_dir,
+                                 const std::filesystem::path& file, const rotor::Rotor& rotor,
+                                 const DataReaders& readers = {});
 
 /// Reads and validates a case file and the files it refers to, and refuses
 /// unbounded work (work_limits.hpp); throws InputError.

@@ -103,4 +103,9 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
   return data_[static_cast<std::size_t>(it - columns_.begin())];
 }
 
+std::shared_ptr<const CsvTable> read_csv_through(const CsvReader& reader,
+                                                 const std::filesystem::path& path) {
+  return reader ? reader(path) : std::make_shared<const CsvTable>(CsvTable::read(path));
+}
+
 }  // namespace bladesail

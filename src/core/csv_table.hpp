@@ -5,6 +5,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,5 +44,14 @@ class CsvTable {
   std::vector<std::size_t> row_lines_;
   std::size_t rows_ = 0;
 };
+
+/// Where a loader gets a CSV data file by its resolved path: an empty reader
+/// means CsvTable::read from the disk on every call; a study's input cache
+/// (analysis/input_cache.hpp) passes one that reads each file once.
+using CsvReader = std::function<std::shared_ptr<const CsvTable>(const std::filesystem::path&)>;
+
+/// The table at `path` through `reader` (the disk if empty).
+std::shared_ptr<const CsvTable> read_csv_through(const CsvReader& reader,
+                                                 const std::filesystem::path& path);
 
 }  // namespace bladesail

@@ -62,10 +62,10 @@ void spectrum_from_table(const CsvTable& t, std::vector<double>& f, std::vector<
 
 /// Reads and checks a spectrum table once; returns the file read.
 SourceFile read_spectrum(const std::filesystem::path& file, std::vector<double>& f,
-                         std::vector<double>& psd) {
-  const CsvTable t = CsvTable::read(file);
-  spectrum_from_table(t, f, psd);
-  return t.source();
+                         std::vector<double>& psd, const CsvReader& reader = {}) {
+  const std::shared_ptr<const CsvTable> t = read_csv_through(reader, file);
+  spectrum_from_table(*t, f, psd);
+  return t->source();
 }
 
 }  // namespace
@@ -101,7 +101,7 @@ Atmosphere atmosphere_from_json(const json& a) {
 }
 
 EnvironmentSpec environment_spec_from_case(const json& doc, const std::filesystem::path& base_dir,
-                                           const std::string& file) {
+                                           const std::string& file, const EnvironmentFiles& files) {
   EnvironmentSpec spec;
   spec.file = file;
   if (doc.contains("ship")) {
@@ -121,8 +121,9 @@ EnvironmentSpec environment_spec_from_case(const json& doc, const std::filesyste
   const json& a = doc.at("airwake");
   const std::string type = a.at("type");
   if (type == "gridded") {
-    spec.data = std::make_shared<const AirwakeDataSet>(
-        read_airwake_file(resolve(base_dir, a.at("file").get<std::string>())));
+    const std::filesystem::path data = resolve(base_dir, a.at("file").get<std::string>());
+    spec.data = files.airwake ? files.airwake(data)
+                              : std::make_shared<const AirwakeDataSet>(read_airwake_file(data));
     add_source(spec.source_files, spec.data->source);
     spec.spot = a.value("spot", 1);
     spec.out_of_grid = a.value("out_of_grid", std::string("clamp")) == "error" ? OutOfGrid::kError
@@ -141,7 +142,7 @@ EnvironmentSpec environment_spec_from_case(const json& doc, const std::filesyste
     if (spec.turbulence.value("model", "none") == "tabulated_spectrum") {
       add_source(spec.source_files,
                  read_spectrum(resolve(base_dir, spec.turbulence.at("spectrum").get<std::string>()),
-                               spec.spectrum_frequency_hz, spec.spectrum_psd));
+                               spec.spectrum_frequency_hz, spec.spectrum_psd, files.table));
     }
   }
   return spec;

@@ -11,12 +11,14 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "core/csv_table.hpp"
 #include "core/input_file.hpp"
 #include "environment/airwake_grid.hpp"
 #include "environment/ship_environment.hpp"
@@ -52,9 +54,18 @@ struct EnvironmentSpec {
 Wind wind_from_json(const nlohmann::json& wind);
 Atmosphere atmosphere_from_json(const nlohmann::json& atmosphere);
 
+/// Where environment_spec_from_case() gets its data files, by resolved path:
+/// empty members read the disk on each call; a study's input cache
+/// (analysis/input_cache.hpp) serves each file once.
+struct EnvironmentFiles {
+  std::function<std::shared_ptr<const AirwakeDataSet>(const std::filesystem::path&)> airwake;
+  CsvReader table;  ///< Tabulated turbulence spectra.
+};
+
 EnvironmentSpec environment_spec_from_case(const nlohmann::json& completed_case,
                                            const std::filesystem::path& base_dir,
-                                           const std::string& file = "");
+                                           const std::string& file = "",
+                                           const EnvironmentFiles& files = {});
 
 /// Convenience for one case: spec + build with the case's own wind.
 ShipEnvironment environment_from_case(const nlohmann::json& completed_case,

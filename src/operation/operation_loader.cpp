@@ -183,7 +183,7 @@ RotorSpeedProfile analytic_profile(const json& a, OperationType type) {
 }  // namespace
 
 Operation operation_from_case(const json& doc, const std::filesystem::path& base_dir, double omega0,
-                              const std::string& file) {
+                              const std::string& file, const CsvReader& tables) {
   Operation op;
   const json& o = doc.at("operation");
   const std::string type = o.at("type");
@@ -219,9 +219,10 @@ Operation operation_from_case(const json& doc, const std::filesystem::path& base
   if (o.contains("profile")) {
     std::filesystem::path p = o["profile"].get<std::string>();
     if (p.is_relative()) p = base_dir / p;
-    const CsvTable table = CsvTable::read(p);  // read once: the profile and its provenance
-    op.profile = profile_from_table(table);
-    op.source_files.push_back(table.source());
+    // Read once: the profile and its provenance.
+    const std::shared_ptr<const CsvTable> table = read_csv_through(tables, p);
+    op.profile = profile_from_table(*table);
+    op.source_files.push_back(table->source());
   } else {
     op.profile = analytic_profile(o["analytic"], op.type);
   }

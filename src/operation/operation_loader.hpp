@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "operation/drivetrain.hpp"
@@ -92,8 +93,9 @@ Controls controls_from_json(const nlohmann::json& controls);
 /// one, `drivetrain` is set, the duration is torque_driven/duration_s and
 /// `profile` is the unloaded drivetrain solution (first guess only: it ignores
 /// the blades' inertia and torque, so it runs up faster than the coupled one).
+/// A tabulated profile is read through `tables` (the disk if empty).
 Operation operation_from_case(const nlohmann::json& completed_case,
                               const std::filesystem::path& base_dir, double omega0_rad_per_s,
-                              const std::string& file = "");
+                              const std::string& file = "", const CsvReader& tables = {});
 
 }  // namespace bladesail::operation
