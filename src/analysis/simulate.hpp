@@ -23,6 +23,7 @@
 #include "aero/airfoil.hpp"
 #include "analysis/metrics.hpp"
 #include "analysis/provenance.hpp"
+#include "core/csv_table.hpp"
 #include "dynamics/event_driver.hpp"
 #include "environment/environment_loader.hpp"
 #include "operation/operation_loader.hpp"
