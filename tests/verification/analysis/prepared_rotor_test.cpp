@@ -36,10 +36,17 @@ struct Loaded {
   analysis::CaseInputs in;
 };
 
-Loaded load(const std::string& example, const json& replace) {
+/// The case with its rotor, the rotor's completed document merge-patched
+/// with `rotor_patch`.
+Loaded load(const std::string& example, const json& replace,
+            const json& rotor_patch = json::object()) {
   const json doc = completed_case(example, replace);
   const fs::path file = kRoot / "studies/examples" / example;
-  Loaded l{rotor::load_rotor(file.parent_path() / doc["rotor"].get<std::string>()), {}};
+  const rotor::Rotor original =
+      rotor::load_rotor(file.parent_path() / doc["rotor"].get<std::string>());
+  json rotor_doc = original.document;
+  rotor_doc.merge_patch(rotor_patch);
+  Loaded l{rotor::rotor_from_json(rotor_doc, kRoot / "data/rotors"), {}};
   l.in = analysis::case_inputs_from_json(doc, file.parent_path(), file, l.rotor);
   return l;
 }
@@ -78,18 +85,21 @@ TEST(PreparedRotor, ModalTransientIsBitwiseThePlainOneAlsoFromTwoThreads) {
 }
 
 TEST(PreparedRotor, FullSpaceAndScheduledCollectiveAreBitwiseThePlainOnes) {
-  // Half a revolution at 60 %NR in the full FE space (Newmark); then the
-  // gridded frigate engagement, whose collective is scheduled on rotor speed,
-  // in mode swapping, cut to 3 s.
+  // A third of a revolution at 60 %NR from a static start in the full FE
+  // space (Newmark), one blade of 6 elements; then the gridded frigate
+  // engagement, whose collective is scheduled on rotor speed, in mode
+  // swapping, cut to 2 s (short: the test runs under ASan).
   const Loaded full =
       load("h46_engage_linear.json",
-           {{"operation", {{"type", "constant"}, {"rotor_speed_pct", 60}, {"revolutions", 0.5}}},
-            {"solver", {{"space", "full"}, {"scheme", "newmark"}}}});
+           {{"operation", {{"type", "constant"}, {"rotor_speed_pct", 60}, {"revolutions", 0.35}}},
+            {"initial", {{"type", "static"}}},
+            {"solver", {{"space", "full"}, {"scheme", "newmark"}}}},
+           {{"hub", {{"blades", 1}}}, {"blade", {{"elements", 6}}}});
   const Loaded swapping =
       load("frigate_gridded_engage.json",
            {{"operation",
              {{"type", "engage"},
-              {"analytic", {{"form", "exponential"}, {"time_constant_s", 7.5}, {"cut_s", 3}}}}},
+              {"analytic", {{"form", "exponential"}, {"time_constant_s", 7.5}, {"cut_s", 2}}}}},
             {"solver", {{"space", "modal_swapping"}}}});
   for (const Loaded* l : {&full, &swapping}) {
     const analysis::Result plain = analysis::simulate(l->rotor, l->in.c, l->in.solver);
