@@ -4,6 +4,11 @@
 // Relative paths in the rotor document resolve against the study's rotor
 // file's folder, those in case documents against the base case file's folder
 // (blocks the study file wrote are made absolute when the study is loaded).
+// Every data file is read once per runner (analysis::InputCache), the blade
+// model and mode sets built once per distinct structural content (the
+// PreparationCache inside it), both shared read-only by every thread; a
+// design variable that changes only the case (collective schedules aside:
+// the start collective enters the model) reuses the rotor's preparation.
 // The record key's dependencies are the content hashes of every data file the
 // transient reads (airfoil tables, profiles, airwake data, spectra), so a
 // changed data file never matches an old record. Each transient runs
