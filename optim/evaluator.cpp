@@ -88,6 +88,25 @@ struct StudyEvaluator::Pair {
   CaseOutcome* outcome = nullptr;
 };
 
+namespace {
+
+/// What a case evaluation's row holds besides its key, status and time: the
+/// design point (by variable name), the case, the attempt and the run's
+/// metrics document (null when it failed).
+json record_payload(const Study& study, const StudyEvaluator::Pair& pair, int attempt,
+                    const CaseRun& run) {
+  json design = json::object();
+  for (std::size_t i = 0; i < study.variables.size(); ++i) {
+    design[study.variables[i].name] = pair.point->x[i];
+  }
+  return {{"design", design},
+          {"case", study.cases[pair.case_index].id},
+          {"attempt", attempt + 1},
+          {"metrics", run.ok ? run.metrics : json(nullptr)}};
+}
+
+}  // namespace
+
 StudyEvaluator::StudyEvaluator(const Study& study, CaseRunner runner, EvaluatorOptions options)
     : study_(study), runner_(std::move(runner)), options_(std::move(options)) {}
 
@@ -127,14 +146,15 @@ void StudyEvaluator::run_pair(Pair& pair) {
       }
       rec = RecordedEvaluation{
           key, run.ok ? EvaluationStatus::kCompleted : EvaluationStatus::kFailed,
-          run.ok ? "" : run.failure, run.ok ? run.metrics : json(nullptr),
+          run.ok ? "" : run.failure, record_payload(study_, pair, a, run),
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
       if (options_.recorder != nullptr) options_.recorder->record(*rec);
       out.run_time_s += rec->wall_time_s;
     }
     out.wall_time_s += rec->wall_time_s;
     if (rec->status == EvaluationStatus::kCompleted) {
-      if (const auto missing = read_values(rec->payload, names, out.values)) {
+      json& metrics = rec->payload["metrics"];
+      if (const auto missing = read_values(metrics, names, out.values)) {
         out.status = CaseStatus::kFailed;
         out.failure = "the run's results hold no value of " + *missing;
         ++out.failed_attempts;
@@ -142,7 +162,7 @@ void StudyEvaluator::run_pair(Pair& pair) {
       }
       out.status = CaseStatus::kCompleted;
       out.failure.clear();
-      out.metrics = std::move(rec->payload);
+      out.metrics = std::move(metrics);
       return;
     }
     out.status = CaseStatus::kFailed;

@@ -11,7 +11,9 @@
 //  * Every case evaluation is recorded as it finishes (EvaluationRecorder,
 //    one transaction) under evaluation_key() of {"rotor": patched rotor,
 //    "case": patched case (solver block included), "dependencies": the
-//    runner's dependencies (data-file content hashes)}. An evaluation whose
+//    runner's dependencies (data-file content hashes)}, its payload the
+//    design point (by variable name), the case id, the attempt and the run's
+//    metrics document. An evaluation whose
 //    key is in the record is not run again: its stored result is used
 //    (CaseOutcome::reused), so a resumed study recomputes nothing.
 //  * Failure policy (study.hpp FailurePolicy), per case: a run that fails
@@ -131,8 +133,9 @@ class StudyEvaluator {
 
   const EvaluatorStatistics& statistics() const { return statistics_; }
 
+  struct Pair;  ///< One (design point, case) of a batch (evaluator.cpp).
+
  private:
-  struct Pair;
   void run_pair(Pair& pair);
   void finish_point(PointEvaluation& p) const;
 
