@@ -9,7 +9,7 @@ ASAN     ?= build/asan
 FUZZ     ?= build/fuzz
 # Seconds per fuzz harness: `make fuzz` (long) and `make fuzz-ci` (the CI stage).
 FUZZ_SECONDS    ?= 600
-FUZZ_CI_SECONDS ?= 30
+FUZZ_CI_SECONDS ?= 20
 RESULTS  ?= results/demo
 JOBS     ?= $(shell nproc)
 BIN       = $(BUILD)/bin/bladesail

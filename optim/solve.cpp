@@ -5,7 +5,6 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
-#include <mutex>
 #include <sstream>
 
 #include "optim/aggregate.hpp"
@@ -103,7 +102,8 @@ std::vector<double> design_of(const Study& study, const std::vector<double>& z) 
   return x;
 }
 
-/// The driver-facing state of one solve(): history, memo, budget, stop.
+/// The driver-facing state of one solve(): the history, the memo of design
+/// points already evaluated and the best point.
 class Run {
  public:
   Run(const Study& study, StudyEvaluator& evaluator, StudySummary& summary)
@@ -177,7 +177,6 @@ StudySummary solve(const Study& study, const StudyOptions& options) {
   StudySummary s;
   std::optional<EvaluationRecorder> recorder;
   if (!options.record.empty()) recorder.emplace(options.record);
-  std::mutex progress_mutex;
   Run* run_ptr = nullptr;
   EvaluatorOptions eo;
   eo.threads = options.threads;

@@ -120,10 +120,10 @@ std::function<void(const optim::StudyProgress&)> progress_line(std::ostream& err
 
 int exit_code(const optim::StudySummary& s) {
   if (s.success()) return kExitOk;
-  const bool invalid = !s.history.empty() &&
-                       s.termination == optim::DriverTermination::kEvaluationFailed &&
-                       s.history.back().invalid_design;
-  return invalid ? kExitBadInput : kExitFailed;
+  for (const optim::PointEvaluation& p : s.history) {
+    if (p.invalid_design && !p.ok) return kExitBadInput;  // the study asked for it
+  }
+  return kExitFailed;
 }
 
 void print_outcome(const optim::Study& study, const optim::StudySummary& s, const fs::path& out,

@@ -166,5 +166,31 @@ TEST_F(StudyCommandTest, AbortPolicyExitsOneWithTheFailedCaseAndItsReason) {
   EXPECT_EQ(o["termination"], "evaluation_failed");
 }
 
+TEST_F(StudyCommandTest, AnInvalidDesignPointExitsTwoNamingTheVariable) {
+  // A schedule breakpoint moved onto its neighbour: the patched case breaks
+  // the schedule's increasing-breakpoints rule at the DOE's lower level.
+  const json edits = {
+      {"design_variables",
+       json::array({{{"name", "knot"},
+                     {"targets", json::array({{{"document", "case"},
+                                               {"pointer",
+                                                "/controls/schedules/collective_deg/"
+                                                "rotor_speed_pct/1"}}})},
+                     {"lower", 0.0},
+                     {"upper", 40.0},
+                     {"initial", 20.0}}})},
+      {"driver", {{"algorithm", "doe_full_factorial"}, {"levels", 2}, {"max_evaluations", 10}}}};
+  const fs::path s = study(edits);
+  json c = read_json(dir_ / "case.json");
+  c["controls"] = {
+      {"schedules",
+       {{"collective_deg", {{"rotor_speed_pct", {0.0, 20.0}}, {"collective_deg", {1.0, 2.0}}}}}}};
+  std::ofstream(dir_ / "case.json") << c.dump(1);
+  const auto r = run_cli({"study", s.string(), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("invalid design point"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("knot"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace bladesail::cli
