@@ -1,5 +1,5 @@
 // Helpers shared by the driver bodies (optim/nlopt_driver.cpp,
-// optim/doe_driver.cpp): the sanity checks of a DriverProblem, reading an
+// optim/ipopt_driver.cpp, optim/doe_driver.cpp): the sanity checks of a DriverProblem, reading an
 // algorithm option from the completed driver block, the stop request, and a
 // batch evaluation that checks the evaluator's side of the contract.
 //

@@ -75,6 +75,7 @@
 #include <vector>
 
 #include "optim/driver.hpp"
+#include "optim/driver_support.hpp"
 
 namespace bladesail::optim {
 namespace {
@@ -102,11 +103,8 @@ struct Settings {
 Settings read_settings(const DriverOptions& options) {
   Settings s;
   s.budget = options.max_evaluations;
-  const nlohmann::json& o = options.options;
-  if (o.is_object()) {
-    s.tol = o.value("tol", s.tol);
-    s.fd_step = o.value("fd_step_over_scale", s.fd_step);
-  }
+  s.tol = detail::driver_option<double>(options, "tol");
+  s.fd_step = detail::driver_option<double>(options, "fd_step_over_scale");
   if (!(s.tol > 0.0) || !std::isfinite(s.tol)) {
     throw std::invalid_argument("ipopt: tol must be a positive number");
   }
@@ -169,8 +167,7 @@ class Evaluations {
   /// Evaluates the points as one batch; false (and stopped) when refused or failed.
   bool run(const std::vector<std::vector<double>>& points, std::vector<PointValue>& values);
   bool may_run(std::size_t size);
-  void check_sizes(const std::vector<std::vector<double>>& points,
-                   const std::vector<PointValue>& values) const;
+  void check_sizes(const std::vector<PointValue>& values) const;
   const PointValue* cached(const std::vector<double>& z) const;
   void remember(const std::vector<double>& z, const PointValue& v);
   /// The signed step of variable k at z (0 for a fixed variable).
@@ -197,9 +194,9 @@ void Evaluations::stop(DriverTermination reason, std::string why) {
 
 bool Evaluations::may_run(std::size_t size) {
   if (stopped_) return false;
-  if (p_.should_stop && p_.should_stop()) {
-    const DriverTermination r = p_.stop_reason ? p_.stop_reason() : DriverTermination::kInterrupted;
-    stop(r, r == DriverTermination::kMaxWallTime ? "wall-time budget spent" : "stop requested");
+  if (detail::stop_requested(p_)) {
+    const DriverTermination r = detail::stop_reason(p_);
+    stop(r, detail::stop_message(r));
     return false;
   }
   if (evaluations_ + static_cast<long>(size) > s_.budget) {
@@ -212,12 +209,7 @@ bool Evaluations::may_run(std::size_t size) {
   return true;
 }
 
-void Evaluations::check_sizes(const std::vector<std::vector<double>>& points,
-                              const std::vector<PointValue>& values) const {
-  if (values.size() != points.size()) {
-    throw std::logic_error("ipopt: the evaluator returned " + std::to_string(values.size()) +
-                           " values for " + std::to_string(points.size()) + " points");
-  }
+void Evaluations::check_sizes(const std::vector<PointValue>& values) const {
   for (const PointValue& v : values) {
     if (v.ok && (v.terms.size() != p_.terms || v.constraints.size() != p_.constraints)) {
       throw std::logic_error("ipopt: the evaluator returned a value of the wrong size");
@@ -229,8 +221,8 @@ bool Evaluations::run(const std::vector<std::vector<double>>& points,
                       std::vector<PointValue>& values) {
   if (!may_run(points.size())) return false;
   evaluations_ += static_cast<long>(points.size());
-  values = p_.evaluate(points);
-  check_sizes(points, values);
+  values = detail::evaluate_checked(p_, points);
+  check_sizes(values);
   for (std::size_t i = 0; i < points.size(); ++i) best_.offer(points[i], values[i]);
   for (const PointValue& v : values) {
     if (!v.ok) {
