@@ -31,6 +31,12 @@ const char* case_status_name(CaseStatus s) {
   return "?";
 }
 
+struct StudyEvaluator::Pair {
+  const DesignPoint* point = nullptr;
+  std::size_t case_index = 0;
+  CaseOutcome* outcome = nullptr;
+};
+
 std::vector<std::string> study_metric_names(const Study& study) {
   std::vector<std::string> names{study.objective.metric};
   for (const MetricConstraint& c : study.metric_constraints) names.push_back(c.of.metric);
@@ -79,16 +85,6 @@ std::string key_of(const json& rotor, const json& case_doc, const json& dependen
                              {"case", case_doc},
                              {"dependencies", dependencies}});
 }
-
-}  // namespace
-
-struct StudyEvaluator::Pair {
-  const DesignPoint* point = nullptr;
-  std::size_t case_index = 0;
-  CaseOutcome* outcome = nullptr;
-};
-
-namespace {
 
 /// What a case evaluation's row holds besides its key, status and time: the
 /// design point (by variable name), the case, the attempt and the run's

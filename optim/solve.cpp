@@ -255,6 +255,8 @@ std::string number(double v, int precision = 4) {
   return o.str();
 }
 
+}  // namespace
+
 std::string objective_label(const Study& study) {
   const char* a = study.objective.aggregate == Aggregate::kEpigraph
                       ? "max"
@@ -262,7 +264,11 @@ std::string objective_label(const Study& study) {
   return std::string(a) + " of " + study.objective.metric;
 }
 
-}  // namespace
+const char* constraint_status(double value, double limit) {
+  const double margin = normalized(value, limit);
+  if (margin > kFeasibilityTolerance) return "violated";
+  return margin > -1e-3 ? "active" : "inactive";
+}
 
 std::string StudySummary::one_line(const Study& study) const {
   std::ostringstream o;
@@ -311,13 +317,9 @@ std::string StudySummary::full_report(const Study& study) const {
     for (std::size_t j = 0; j < study.metric_constraints.size(); ++j) {
       const MetricConstraint& c = study.metric_constraints[j];
       const double value = b.constraint_values[j], limit = constraint_limits[j];
-      const double margin = normalized(value, limit);
       o << "  " << aggregate_name(c.of.aggregate) << " of " << c.of.metric
         << " <= " << number(limit) << ": best " << number(value) << ", baseline "
-        << number(base.constraint_values[j])
-        << (margin > kFeasibilityTolerance ? "  VIOLATED"
-                                           : (margin > -1e-3 ? "  active" : "  inactive"))
-        << "\n";
+        << number(base.constraint_values[j]) << "  " << constraint_status(value, limit) << "\n";
     }
   }
   o << "\nCases (objective metric " << study.objective.metric

@@ -77,6 +77,15 @@ struct StudySummary {
   std::string full_report(const Study& study) const;
 };
 
+/// "max of max_down_tip_pct_R": the objective as reports label it (the
+/// epigraph form is the max over the cases).
+std::string objective_label(const Study& study);
+
+/// A metric constraint's state at a value: "violated" (beyond the limit by
+/// more than kFeasibilityTolerance of it), "active" (within 0.1 % of the
+/// limit) or "inactive".
+const char* constraint_status(double value, double limit);
+
 /// Runs the study. Throws OutputError if the recorder cannot be opened or
 /// written; InputError from the runner's set-up. Never throws for a failing
 /// transient (the failure policy and the summary say what happened).

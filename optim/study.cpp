@@ -16,6 +16,8 @@
 
 namespace bladesail::optim {
 
+const char* document_name(Document d) { return d == Document::kRotor ? "rotor" : "case"; }
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -29,8 +31,6 @@ std::string shortest(double x) {
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
   return std::string(buffer, r.ptr);
 }
-
-const char* document_name(Document d) { return d == Document::kRotor ? "rotor" : "case"; }
 
 const schema::Node& schema_of(Document d) {
   return d == Document::kRotor ? rotor::rotor_schema() : analysis::case_schema();

@@ -33,6 +33,9 @@ namespace bladesail::optim {
 
 enum class Document { kRotor, kCase };
 
+/// "rotor" or "case", as study files name the documents.
+const char* document_name(Document d);
+
 /// One value a design variable writes: document[pointer] = factor × x.
 struct Target {
   Document document = Document::kRotor;

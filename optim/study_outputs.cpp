@@ -16,8 +16,6 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-const char* document_name(Document d) { return d == Document::kRotor ? "rotor" : "case"; }
-
 /// Shortest round-trip text of x (CSV cells).
 std::string cell(double x) {
   if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
@@ -46,12 +44,6 @@ std::optional<std::size_t> governing_case(const PointEvaluation& p) {
     }
   }
   return g;
-}
-
-const char* constraint_status(double value, double limit) {
-  const double margin = (value - limit) / (limit != 0.0 ? std::abs(limit) : 1.0);
-  if (margin > kFeasibilityTolerance) return "violated";
-  return margin > -1e-3 ? "active" : "inactive";
 }
 
 json design_json(const Study& study, const PointEvaluation& best, const PointEvaluation& base) {
@@ -209,12 +201,8 @@ void write_study_outputs(const Study& study, const StudySummary& s, const fs::pa
   write_cases(study, s, dir / "cases.csv");
   if (s.best) write_ready_to_run(study, s, dir);
   const std::string title = incomplete_note.empty() ? study.name : study.name + " (incomplete)";
-  const std::string objective =
-      std::string(aggregate_name(study.objective.aggregate == Aggregate::kEpigraph
-                                     ? Aggregate::kMax
-                                     : study.objective.aggregate)) +
-      " of " + study.objective.metric;
-  write_file_atomic(dir / "convergence.gp", convergence_gnuplot_script(title, objective));
+  write_file_atomic(dir / "convergence.gp",
+                    convergence_gnuplot_script(title, objective_label(study)));
   write_file_atomic(dir / "cases.gp", cases_gnuplot_script(title, study.objective.metric));
   write_file_atomic(dir / "summary.txt", (incomplete_note.empty() ? "" : incomplete_note + "\n\n") +
                                              s.full_report(study));
