@@ -77,6 +77,21 @@ std::string shell_word(const std::string& arg) {
   return q + "'";
 }
 
+std::string resume_command(const std::string& command, const std::string& file,
+                           const std::string& out) {
+  return "bladesail " + command + " " + shell_word(file) + " --out " + shell_word(out) +
+         " --resume";
+}
+
+void remove_stale_files(const std::vector<fs::path>& files) {
+  std::error_code ec;
+  for (const fs::path& f : files) {
+    if (!fs::remove(f, ec) && ec) {
+      throw OutputError("cannot remove the stale " + f.string() + ": " + ec.message());
+    }
+  }
+}
+
 void check_record(const fs::path& record, bool resume, const std::string& command,
                   const std::string& what, std::ostream& err) {
   std::error_code ec;

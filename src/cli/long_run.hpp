@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace bladesail::cli {
 
@@ -46,6 +47,14 @@ int interrupted_exit_code(int sig);
 /// `arg` as a reader can paste it into a shell: single-quoted unless plain
 /// (for messages only: no program ever runs it through a shell).
 std::string shell_word(const std::string& arg);
+
+/// "bladesail COMMAND FILE --out DIR --resume", each argument as shell_word().
+std::string resume_command(const std::string& command, const std::string& file,
+                           const std::string& out);
+
+/// Removes `files` (those that exist), so that no result older than the run
+/// remains beside its new results; OutputError naming a file that cannot go.
+void remove_stale_files(const std::vector<std::filesystem::path>& files);
 
 /// Refuses to mix two runs: an existing `record` needs `resume`; a resume
 /// with nothing recorded notes it on `err` and starts afresh. `command`

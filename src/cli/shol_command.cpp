@@ -46,10 +46,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string resume_command(const std::string& file, const fs::path& out) {
-  return "bladesail shol " + shell_word(file) + " --out " + shell_word(out.string()) + " --resume";
-}
-
 /// The evaluator through the record: a transient recorded under the same key
 /// is reused, any other is computed and recorded as soon as it finishes.
 analysis::CaseEvaluator recorded_evaluator(const analysis::SholProblem& p,
@@ -113,11 +109,7 @@ void remove_stale_plot(const fs::path& out) {
     if (is_overlay_file(e.path().filename().string())) stale.push_back(e.path());
   }
   if (ec) throw OutputError("cannot list " + out.string() + ": " + ec.message());
-  for (const fs::path& f : stale) {
-    if (!fs::remove(f, ec) && ec) {
-      throw OutputError("cannot remove the stale " + f.string() + ": " + ec.message());
-    }
-  }
+  remove_stale_files(stale);
 }
 
 /// Writes the overlays and DIR/shol.gp, then draws DIR/shol.svg.
@@ -254,7 +246,7 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
         io.err << "bladesail shol: resuming: " << record.size() << " transient(s) recorded in "
                << record_file.string() << "\n";
       }
-      const std::string resume = resume_command(o->file, out);
+      const std::string resume = resume_command("shol", o->file, out.string());
       const Sweep sweep = run_sweep(p, record, out, resume, o->interrupt_after, io.err);
       const analysis::SholResult& r = sweep.result;
       write_results(p, r, out, resume);

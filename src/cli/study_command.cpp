@@ -59,10 +59,6 @@ struct Options {
   long interrupt_after = 0;
 };
 
-std::string resume_command(const Options& o) {
-  return "bladesail study " + shell_word(o.file) + " --out " + shell_word(o.out) + " --resume";
-}
-
 /// What DIR/study_definition.json holds: the study as completed and the program version.
 json definition_of(const optim::Study& study) {
   return {{"bladesail_version", program_version()},
@@ -147,11 +143,8 @@ int run_study(const Options& o, const Streams& io) {
   check_record(record, o.resume, "study", "study", io.err);
   prepare_output_dir(out, "--out");
   check_definition(study, o, io.err);
-  for (const char* stale :
-       {"convergence.svg", "cases.svg", "convergence_gnuplot.log", "cases_gnuplot.log"}) {
-    std::error_code ec;
-    fs::remove(out / stale, ec);
-  }
+  remove_stale_files({out / "convergence.svg", out / "cases.svg", out / "convergence_gnuplot.log",
+                      out / "cases_gnuplot.log"});
   const InterruptHandlers handlers;
   optim::StudyOptions options;
   options.threads = o.threads;
@@ -163,8 +156,8 @@ int run_study(const Options& o, const Streams& io) {
   const optim::StudySummary s = optim::solve(study, options);
   if (tty) io.err << "\n";
   const bool interrupted = s.termination == optim::DriverTermination::kInterrupted;
-  const std::string note =
-      interrupted ? "INCOMPLETE: interrupted; resume with " + resume_command(o) : "";
+  const std::string resume = resume_command("study", o.file, o.out);
+  const std::string note = interrupted ? "INCOMPLETE: interrupted; resume with " + resume : "";
   optim::write_study_outputs(study, s, out, note);
   const bool drawn = s.best &&
                      draw_plot(out, "convergence.gp", "convergence.svg", "study", io.err) &&
@@ -178,7 +171,7 @@ int run_study(const Options& o, const Streams& io) {
     const int code = interrupted_exit_code(handlers.signal());
     io.err << "bladesail study: exit " << code << ": interrupted after " << s.history.size()
            << " design points; every finished case evaluation is recorded in " << record.string()
-           << ". Resume with:\n  " << resume_command(o) << "\n";
+           << ". Resume with:\n  " << resume << "\n";
     return code;
   }
   return exit_code(s);
