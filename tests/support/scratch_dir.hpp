@@ -1,5 +1,6 @@
 // A fresh, empty folder per test, named after the suite and the test (so
-// tests running side by side never share one) and removed afterwards.
+// tests running side by side never share one) and removed afterwards; and
+// reading back a file the test made.
 #pragma once
 
 #include <filesystem>
@@ -26,7 +27,7 @@ class ScratchDirTest : public ::testing::Test {
 };
 
 /// The whole file as bytes ("" if it cannot be read).
-inline std::string read_file_text(const std::filesystem::path& file) {
+inline std::string read_text(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/app.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace bladesail::cli::testing {
 
@@ -28,12 +29,7 @@ inline CliResult run_cli(const std::vector<std::string>& args) {
   return {code, out.str(), err.str()};
 }
 
-inline std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using bladesail::testing::read_text;
 
 /// Writes DIR/rotor.json (the tiny rotor) and returns its path.
 inline std::filesystem::path write_tiny_rotor(const std::filesystem::path& dir) {
