@@ -17,7 +17,7 @@ BIN       = $(BUILD)/bin/bladesail
 # Debian packages the build and the demo need (see cmake/Dependencies.cmake).
 PACKAGES = cmake make g++ pkg-config libeigen3-dev nlohmann-json3-dev libnlopt-cxx-dev \
            coinor-libipopt-dev libsuitesparse-dev libcli11-dev libsqlite3-dev libgtest-dev \
-           libbenchmark-dev gnuplot-nox libxxhash-dev
+           libbenchmark-dev gnuplot-nox libxxhash-dev libpagmo-dev
 
 # The fuzz build needs clang with its libFuzzer runtime and OpenMP (tests/fuzz).
 FUZZ_PACKAGES = clang libclang-rt-dev libomp-dev

@@ -28,6 +28,10 @@ bladesail_require(SQLite3_FOUND libsqlite3-dev "SQLite3")
 find_package(OpenMP QUIET COMPONENTS CXX)
 bladesail_require(OpenMP_CXX_FOUND "g++ (libgomp)" "OpenMP")
 
+# pagmo2: the NSGA-II driver of Pareto studies (optim/nsga2_driver.cpp).
+find_package(pagmo QUIET)
+bladesail_require(pagmo_FOUND libpagmo-dev "pagmo2")
+
 find_package(PkgConfig QUIET)
 bladesail_require(PKG_CONFIG_FOUND pkg-config "pkg-config")
 pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)

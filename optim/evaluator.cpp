@@ -40,6 +40,9 @@ struct StudyEvaluator::Pair {
 std::vector<std::string> study_metric_names(const Study& study) {
   std::vector<std::string> names{study.objective.metric};
   for (const MetricConstraint& c : study.metric_constraints) names.push_back(c.of.metric);
+  for (const Objective& o : study.secondary_objectives) {
+    if (!o.variable) names.push_back(o.of.metric);
+  }
   return names;
 }
 
@@ -221,6 +224,12 @@ void StudyEvaluator::finish_point(PointEvaluation& p) const {
   for (std::size_t j = 0; j < study_.metric_constraints.size(); ++j) {
     p.constraint_values[j] =
         evaluate(study_.metric_constraints[j].of, j + 1, p.constraint_terms[j]);
+  }
+  p.objectives = {p.objective};
+  std::size_t m = 1 + study_.metric_constraints.size();
+  for (const Objective& o : study_.secondary_objectives) {
+    std::vector<double> unused;
+    p.objectives.push_back(o.variable ? p.x[*o.variable] : evaluate(o.of, m++, unused));
   }
 }
 

@@ -104,6 +104,9 @@ struct PointEvaluation {
   /// and for an epigraph constraint every case's value in `constraint_terms`.
   std::vector<double> constraint_values;
   std::vector<std::vector<double>> constraint_terms;
+  /// Every objective's value: {objective}, then a Pareto study's further
+  /// objectives (a metric's aggregate, epigraph: the max; or the variable's value).
+  std::vector<double> objectives;
   double wall_time_s = 0.0;  ///< Sum of the case runs' wall times.
 };
 
@@ -146,7 +149,8 @@ class StudyEvaluator {
 };
 
 /// The names of the metrics a study reads from each case, in the order of
-/// CaseOutcome::values: the objective's, then each metric constraint's.
+/// CaseOutcome::values: the objective's, then each metric constraint's, then
+/// each further objective's that is a metric (a Pareto study's).
 std::vector<std::string> study_metric_names(const Study& study);
 
 }  // namespace bladesail::optim

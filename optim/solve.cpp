@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "optim/aggregate.hpp"
+#include "optim/pareto_solve.hpp"
+#include "optim/study_run.hpp"
 #include "optim/transient_runner.hpp"
 
 namespace bladesail::optim {
@@ -20,156 +22,6 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-bool epigraph(const MetricAggregate& a) { return a.aggregate == Aggregate::kEpigraph; }
-
-/// The objective reaches the driver as one term per case: the epigraph form,
-/// and the worst case for COBYLA (which solves its epigraph form itself).
-bool per_case_terms(const Study& study) {
-  return epigraph(study.objective) ||
-         (study.objective.aggregate == Aggregate::kMax && study.driver.algorithm == "nlopt_cobyla");
-}
-
-/// Per case, value m of the case (skipped cases: the largest of the others).
-std::vector<double> per_case(const PointEvaluation& p, std::size_t m) {
-  std::vector<double> v;
-  double largest = -std::numeric_limits<double>::infinity();
-  for (const CaseOutcome& c : p.cases) {
-    if (!c.values.empty()) largest = std::max(largest, c.values[m]);
-  }
-  for (const CaseOutcome& c : p.cases) v.push_back(c.values.empty() ? largest : c.values[m]);
-  return v;
-}
-
-double normalized(double value, double limit) {
-  return (value - limit) / (limit != 0.0 ? std::abs(limit) : 1.0);
-}
-
-/// The driver's view of an evaluated point.
-PointValue driver_value(const Study& study, const PointEvaluation& p,
-                        const std::vector<double>& limits) {
-  PointValue v;
-  v.ok = p.ok;
-  v.failure = p.failure;
-  if (!p.ok) return v;
-  v.terms = per_case_terms(study) ? per_case(p, 0) : std::vector<double>{p.objective};
-  for (const LinearConstraint& c : study.constraints) {
-    const double s = std::max(study.variables[c.a].scale, study.variables[c.b].scale);
-    v.constraints.push_back(c.value(p.x) / s);
-  }
-  for (std::size_t j = 0; j < study.metric_constraints.size(); ++j) {
-    if (epigraph(study.metric_constraints[j].of)) {
-      for (double g : per_case(p, j + 1)) v.constraints.push_back(normalized(g, limits[j]));
-    } else {
-      v.constraints.push_back(normalized(p.constraint_values[j], limits[j]));
-    }
-  }
-  return v;
-}
-
-/// The limit of each metric constraint, given the baseline.
-std::vector<double> constraint_limits(const Study& study, const PointEvaluation& baseline) {
-  std::vector<double> limits;
-  for (std::size_t j = 0; j < study.metric_constraints.size(); ++j) {
-    const MetricConstraint& c = study.metric_constraints[j];
-    limits.push_back(c.at_most ? *c.at_most : *c.times_baseline * baseline.constraint_values[j]);
-  }
-  return limits;
-}
-
-DriverProblem problem_shape(const Study& study) {
-  DriverProblem p;
-  const std::size_t n_cases = study.cases.size();
-  for (const DesignVariable& v : study.variables) {
-    p.lower.push_back(0.0);
-    p.upper.push_back((v.upper - v.lower) / v.scale);
-  }
-  p.initial = scaled(study, study.initial());
-  p.terms = per_case_terms(study) ? n_cases : 1;
-  for (std::size_t j = 0; j < study.constraints.size(); ++j) p.linear_constraints.push_back(j);
-  p.constraints = study.constraints.size();
-  for (const MetricConstraint& c : study.metric_constraints) {
-    p.constraints += epigraph(c.of) ? n_cases : 1;
-  }
-  return p;
-}
-
-/// x from a driver's z, inside the bounds (z at its upper bound may round just past it).
-std::vector<double> design_of(const Study& study, const std::vector<double>& z) {
-  std::vector<double> x = unscaled(study, z);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] = std::clamp(x[i], study.variables[i].lower, study.variables[i].upper);
-  }
-  return x;
-}
-
-/// The driver-facing state of one solve(): the history, the memo of design
-/// points already evaluated and the best point.
-class Run {
- public:
-  Run(const Study& study, StudyEvaluator& evaluator, StudySummary& summary)
-      : study_(study), evaluator_(evaluator), s_(summary) {}
-
-  /// Evaluates the points not seen before; returns every point's index in history.
-  std::vector<std::size_t> evaluate(const std::vector<std::vector<double>>& xs) {
-    std::vector<std::size_t> index(xs.size());
-    std::vector<std::vector<double>> fresh;
-    std::map<std::vector<double>, std::size_t> pending;
-    for (const auto& x : xs) {
-      if (!memo_.count(x) && !pending.count(x)) {
-        pending.emplace(x, fresh.size());
-        fresh.push_back(x);
-      }
-    }
-    if (!fresh.empty()) {
-      std::vector<PointEvaluation> done = evaluator_.evaluate(fresh);
-      for (PointEvaluation& p : done) {
-        memo_.emplace(p.x, s_.history.size());
-        // Before the baseline has set the limits, a placeholder (not ok).
-        s_.values.push_back(limits_ready_ ? driver_value(study_, p, s_.constraint_limits)
-                                          : PointValue{false, "limits not set", {}, {}});
-        s_.history.push_back(std::move(p));
-        offer(s_.history.size() - 1);
-      }
-    }
-    for (std::size_t i = 0; i < xs.size(); ++i) index[i] = memo_.at(xs[i]);
-    return index;
-  }
-
-  std::vector<PointValue> driver_batch(const std::vector<std::vector<double>>& zs) {
-    std::vector<std::vector<double>> xs;
-    for (const auto& z : zs) xs.push_back(design_of(study_, z));
-    s_.driver_evaluations += static_cast<long>(xs.size());
-    std::vector<PointValue> out;
-    for (std::size_t i : evaluate(xs)) out.push_back(s_.values[i]);
-    return out;
-  }
-
-  void offer(std::size_t i) {
-    if (i >= s_.values.size() || !s_.values[i].ok) return;
-    if (!s_.best || better_point(s_.values[i], s_.values[*s_.best])) s_.best = i;
-  }
-
-  /// Sets the constraint limits from the baseline (history[0]) and judges it.
-  void set_limits(std::vector<double> limits) {
-    s_.constraint_limits = std::move(limits);
-    limits_ready_ = true;
-    s_.values.front() = driver_value(study_, s_.history.front(), s_.constraint_limits);
-    offer(0);
-  }
-
-  std::optional<double> best_objective() const {
-    if (!s_.best || !s_.values[*s_.best].feasible()) return std::nullopt;
-    return s_.values[*s_.best].objective();
-  }
-
- private:
-  const Study& study_;
-  StudyEvaluator& evaluator_;
-  StudySummary& s_;
-  std::map<std::vector<double>, std::size_t> memo_;
-  bool limits_ready_ = false;
-};
-
 }  // namespace
 
 StudySummary solve(const Study& study, const StudyOptions& options) {
@@ -177,7 +29,7 @@ StudySummary solve(const Study& study, const StudyOptions& options) {
   StudySummary s;
   std::optional<EvaluationRecorder> recorder;
   if (!options.record.empty()) recorder.emplace(options.record);
-  Run* run_ptr = nullptr;
+  StudyRun* run_ptr = nullptr;
   EvaluatorOptions eo;
   eo.threads = options.threads;
   eo.recorder = recorder ? &*recorder : nullptr;
@@ -195,7 +47,7 @@ StudySummary solve(const Study& study, const StudyOptions& options) {
     };
   }
   StudyEvaluator evaluator(study, options.runner ? options.runner : transient_runner(study), eo);
-  Run run(study, evaluator, s);
+  StudyRun run(study, evaluator, s);
   run_ptr = &run;
   const bool cancelled_at_start = options.cancel != nullptr && options.cancel->load();
   auto finish = [&](DriverTermination t, std::string message) {
@@ -228,7 +80,8 @@ StudySummary solve(const Study& study, const StudyOptions& options) {
   problem.stop_reason = [&] {
     return cancelled() ? DriverTermination::kInterrupted : DriverTermination::kMaxWallTime;
   };
-  const DriverResult r = run_driver(problem, study.driver);
+  const DriverResult r =
+      study.multi_objective() ? solve_pareto(run, problem) : run_driver(problem, study.driver);
   DriverTermination t = r.termination;
   if (cancelled()) t = DriverTermination::kInterrupted;
   return finish(t, r.message);
@@ -257,11 +110,19 @@ std::string number(double v, int precision = 4) {
 
 }  // namespace
 
-std::string objective_label(const Study& study) {
-  const char* a = study.objective.aggregate == Aggregate::kEpigraph
-                      ? "max"
-                      : aggregate_name(study.objective.aggregate);
-  return std::string(a) + " of " + study.objective.metric;
+std::string metric_label(const MetricAggregate& m) {
+  const char* a = m.aggregate == Aggregate::kEpigraph ? "max" : aggregate_name(m.aggregate);
+  return std::string(a) + " of " + m.metric;
+}
+
+std::string objective_label(const Study& study) { return metric_label(study.objective); }
+
+std::vector<std::string> objective_labels(const Study& study) {
+  std::vector<std::string> labels{objective_label(study)};
+  for (const Objective& o : study.secondary_objectives) {
+    labels.push_back(o.variable ? study.variables[*o.variable].name : metric_label(o.of));
+  }
+  return labels;
 }
 
 const char* constraint_status(double value, double limit) {

@@ -34,6 +34,7 @@
 
 #include "optim/driver.hpp"
 #include "optim/evaluator.hpp"
+#include "optim/pareto_result.hpp"
 #include "optim/study.hpp"
 
 namespace bladesail::optim {
@@ -65,6 +66,8 @@ struct StudySummary {
   long driver_evaluations = 0;            ///< Points the driver asked for (repeats included).
   EvaluatorStatistics statistics;
   double wall_time_s = 0.0;
+  /// A Pareto study's front (then `best` is the knee design).
+  std::optional<ParetoResult> pareto;
 
   /// The driver stopped on its own criterion or finished its design, and the
   /// best design is feasible.
@@ -77,9 +80,13 @@ struct StudySummary {
   std::string full_report(const Study& study) const;
 };
 
-/// "max of max_down_tip_pct_R": the objective as reports label it (the
+/// "max of max_down_tip_pct_R": an aggregate as reports label it (the
 /// epigraph form is the max over the cases).
+std::string metric_label(const MetricAggregate& m);
+/// The label of the study's (first) objective.
 std::string objective_label(const Study& study);
+/// Every objective's label; a design variable objective by the variable's name.
+std::vector<std::string> objective_labels(const Study& study);
 
 /// A metric constraint's state at a value: "violated" (beyond the limit by
 /// more than kFeasibilityTolerance of it), "active" (within 0.1 % of the

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "core/json_patch.hpp"
+#include "core/quoting.hpp"
 #include "core/schema.hpp"
 #include "core/schema_lookup.hpp"
 #include "optim/study_schema.hpp"
@@ -24,13 +25,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 fs::path absolute_normal(const fs::path& p) { return fs::absolute(p).lexically_normal(); }
-
-/// Shortest text that reads back as `x` ("40", "22.5"): case ids are built from it.
-std::string shortest(double x) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, r.ptr);
-}
 
 const schema::Node& schema_of(Document d) {
   return d == Document::kRotor ? rotor::rotor_schema() : analysis::case_schema();
@@ -152,10 +146,22 @@ FailurePolicy read_failure_policy(const json& j) {
   return p;
 }
 
-DriverOptions read_driver(const json& j) {
+/// The driver block; `objectives` sets the budget of the Pareto drivers (their
+/// max_evaluations is the most design points the whole front may take).
+DriverOptions read_driver(const json& j, std::size_t objectives) {
   DriverOptions d;
   d.algorithm = j["algorithm"].get<std::string>();
-  d.max_evaluations = j["max_evaluations"].get<long>();
+  if (d.algorithm == "pagmo_nsga2") {
+    d.max_evaluations = j["population"].get<long>() * (j["generations"].get<long>() + 1);
+  } else if (d.algorithm == "epsilon_constraint") {
+    const long levels = j["levels"].get<long>();
+    long grid = 1;
+    for (std::size_t k = 1; k < objectives; ++k) grid *= levels;
+    d.max_evaluations =
+        (static_cast<long>(objectives) + grid) * j["solver"]["max_evaluations"].get<long>();
+  } else {
+    d.max_evaluations = j["max_evaluations"].get<long>();
+  }
   if (j.contains("max_wall_time_s")) d.max_wall_time_s = j["max_wall_time_s"].get<double>();
   d.seed = j["seed"].get<std::uint64_t>();
   d.options = j;
@@ -226,7 +232,7 @@ void check_range(const Study& s, const DesignVariable& v, const Target& t, std::
     const double value = t.factor * bound;
     if (!schema::accepts_number(*node, value)) {
       issues.push_back({s.file.string(), vp + "/" + key,
-                        "factor × " + std::string(key) + " = " + shortest(value) +
+                        "factor × " + std::string(key) + " = " + shortest_number(value) +
                             " is outside the range of " + what + ": expected " +
                             schema::range_description(*node)});
     }
@@ -299,8 +305,8 @@ Dimension number_dimension(const json& values, const std::string& id, const std:
   Dimension d;
   for (const auto& v : values) {
     const double x = v.get<double>();
-    d.id_parts.push_back(id + "=" + shortest(x) + unit);
-    d.names.push_back(label + shortest(x) + (unit.empty() ? "" : " " + unit));
+    d.id_parts.push_back(id + "=" + shortest_number(x) + unit);
+    d.names.push_back(label + shortest_number(x) + (unit.empty() ? "" : " " + unit));
     d.apply.push_back([set, x](json& c) { set(c, x); });
   }
   return d;
@@ -462,7 +468,7 @@ void throw_patch_issues(const Study& s, const std::vector<double>& x, Document d
         if (t.document == document) targets += (targets.empty() ? "" : ", ") + t.pointer;
       }
       names += (names.empty() ? "" : "; ") + std::string("\"") + s.variables[i].name +
-               "\" = " + shortest(x[i]) + " (sets " + targets + ")";
+               "\" = " + shortest_number(x[i]) + " (sets " + targets + ")";
     }
     out.push_back(
         {s.file.string(),
@@ -504,9 +510,9 @@ void check_design_vector(const Study& s, const std::vector<double>& x) {
     if (!(std::isfinite(x[i]) && x[i] >= v.lower && x[i] <= v.upper)) {
       throw InputError(
           s.file.string(), "/design_variables/" + std::to_string(i),
-          "design variable \"" + v.name + "\": expected a value in [" + shortest(v.lower) + ", " +
-              shortest(v.upper) + "], got " +
-              (std::isfinite(x[i]) ? shortest(x[i]) : std::string("a non-finite value")));
+          "design variable \"" + v.name + "\": expected a value in [" + shortest_number(v.lower) + ", " +
+              shortest_number(v.upper) + "], got " +
+              (std::isfinite(x[i]) ? shortest_number(x[i]) : std::string("a non-finite value")));
     }
   }
 }
@@ -558,7 +564,24 @@ Study load_study(const fs::path& file) {
     s.constraints.push_back(
         {index_of(c["less_equal"][0]), index_of(c["less_equal"][1]), c["gap"].get<double>()});
   }
-  s.objective = read_aggregate(d["objective"]);
+  if (d.contains("objective")) {
+    s.objective = read_aggregate(d["objective"]);
+  } else {
+    s.objective = read_aggregate(d["objectives"][0]);
+    for (std::size_t i = 1; i < d["objectives"].size(); ++i) {
+      const json& o = d["objectives"][i];
+      Objective obj;
+      if (o["aggregate"] == "design_variable") {
+        obj.variable = index_of(o["variable"]);
+      } else {
+        obj.of = read_aggregate(o);
+      }
+      s.secondary_objectives.push_back(obj);
+    }
+  }
+  if (d.contains("pareto") && d["pareto"].contains("hypervolume_reference")) {
+    s.hypervolume_reference = d["pareto"]["hypervolume_reference"].get<std::vector<double>>();
+  }
   for (const auto& c : d["constraints_on_metrics"]) {
     MetricConstraint mc{read_aggregate(c), std::nullopt, std::nullopt};
     if (c.contains("at_most")) mc.at_most = c["at_most"].get<double>();
@@ -567,7 +590,7 @@ Study load_study(const fs::path& file) {
     }
     s.metric_constraints.push_back(mc);
   }
-  s.driver = read_driver(d["driver"]);
+  s.driver = read_driver(d["driver"], 1 + s.secondary_objectives.size());
   s.failure_policy = read_failure_policy(d["failure_policy"]);
   s.cases = expand_cases(s);
   std::vector<InputIssue> issues;

@@ -70,6 +70,13 @@ struct MetricAggregate {
   bool cvar_over_seeds = false;  ///< kCvar: per group of cases differing only in seed.
 };
 
+/// A further objective of a Pareto study: a metric aggregate, or the value of
+/// a design variable (a cost such as the damper strength).
+struct Objective {
+  MetricAggregate of;                   ///< Unused when `variable` is set.
+  std::optional<std::size_t> variable;  ///< Index of the design variable.
+};
+
 /// aggregate ≤ at_most, or aggregate ≤ times_baseline × the baseline design's aggregate.
 struct MetricConstraint {
   MetricAggregate of;
@@ -118,13 +125,19 @@ struct Study {
   std::vector<DesignVariable> variables;
   std::vector<LinearConstraint> constraints;
   std::vector<StudyCase> cases;  ///< expand_cases(*this), checked at load.
-  MetricAggregate objective;
+  MetricAggregate objective;  ///< A Pareto study's first objective.
+  /// A Pareto study's further objectives (one or two); empty for one objective.
+  std::vector<Objective> secondary_objectives;
+  /// The hypervolume's reference point, when the study gives it.
+  std::optional<std::vector<double>> hypervolume_reference;
   std::vector<MetricConstraint> metric_constraints;
   DriverOptions driver;
   FailurePolicy failure_policy;
 
   /// The initial (baseline) design, in variable units.
   std::vector<double> initial() const;
+  /// Two or three objectives (a Pareto study).
+  bool multi_objective() const { return !secondary_objectives.empty(); }
 };
 
 /// Reads, completes and checks a study file and its base documents; throws

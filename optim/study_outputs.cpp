@@ -16,14 +16,6 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-/// Shortest round-trip text of x (CSV cells).
-std::string cell(double x) {
-  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
-  char b[32];
-  const auto r = std::to_chars(b, b + sizeof b, x);
-  return std::string(b, r.ptr);
-}
-
 /// A case's outcome: status, the values the study reads, reason when not completed.
 json case_json(const Study& study, const CaseOutcome& c) {
   json j{{"status", case_status_name(c.status)}, {"attempts", c.attempts}};
@@ -148,15 +140,15 @@ void write_history(const Study& study, const StudySummary& s, const fs::path& fi
     const std::string status =
         p.ok ? "ok" : (p.interrupted ? "interrupted" : (p.invalid_design ? "invalid" : "failed"));
     out << i << "," << status << "," << (v.feasible() ? 1 : 0) << ","
-        << (p.ok ? cell(p.objective) : "") << "," << (best ? cell(*best) : "");
-    for (double x : p.x) out << "," << cell(x);
+        << (p.ok ? shortest_number(p.objective) : "") << "," << (best ? shortest_number(*best) : "");
+    for (double x : p.x) out << "," << shortest_number(x);
     for (std::size_t j = 0; j < study.metric_constraints.size(); ++j) {
-      out << "," << (p.ok ? cell(p.constraint_values[j]) : "");
+      out << "," << (p.ok ? shortest_number(p.constraint_values[j]) : "");
     }
     int failed = 0;
     for (const CaseOutcome& c : p.cases) failed += c.failed_attempts > 0 ? 1 : 0;
-    out << "," << (p.ok ? cell(v.max_violation()) : "") << "," << failed << ","
-        << cell(p.wall_time_s) << "," << csv_field(p.failure) << "\n";
+    out << "," << (p.ok ? shortest_number(v.max_violation()) : "") << "," << failed << ","
+        << shortest_number(p.wall_time_s) << "," << csv_field(p.failure) << "\n";
   }
   f.commit();
 }
@@ -167,11 +159,11 @@ void write_cases(const Study& study, const StudySummary& s, const fs::path& file
   out << "case,name,weight,baseline,best\n";
   const PointEvaluation* best = s.best ? &s.history[*s.best] : nullptr;
   auto value = [](const PointEvaluation& p, std::size_t k) {
-    return p.cases[k].values.empty() ? std::string("") : cell(p.cases[k].values[0]);
+    return p.cases[k].values.empty() ? std::string("") : shortest_number(p.cases[k].values[0]);
   };
   for (std::size_t k = 0; k < study.cases.size(); ++k) {
     out << csv_field(study.cases[k].id) << "," << csv_field(study.cases[k].name) << ","
-        << cell(study.cases[k].weight) << "," << (s.history.empty() ? "" : value(s.baseline(), k))
+        << shortest_number(study.cases[k].weight) << "," << (s.history.empty() ? "" : value(s.baseline(), k))
         << "," << (best ? value(*best, k) : "") << "\n";
   }
   f.commit();

@@ -217,8 +217,11 @@ Node extra_case_schema() {
 
 // ------------------------------------------------------------ objective and constraints
 
-/// A metric and its aggregate over the cases, plus `more` fields in every alternative.
-Node aggregate_schema(const std::string& doc, const std::vector<Field>& more) {
+/// A metric and its aggregate over the cases, plus `more` fields in every
+/// alternative; with `design_variable`, also the value of a design variable
+/// (an objective that is a cost, e.g. the damper strength).
+Node aggregate_schema(const std::string& doc, const std::vector<Field>& more,
+                      bool design_variable = false) {
   auto with = [&](std::vector<Field> fields) {
     fields.insert(fields.begin(), required("metric", choice("Case metric (by name, as in "
                                                             "metrics.json; list in the docs).",
@@ -233,9 +236,7 @@ Node aggregate_schema(const std::string& doc, const std::vector<Field>& more) {
                    .above(0.0)
                    .below(1.0)
                    .dimensionless();
-  return variant(
-      "aggregate", doc,
-      {
+  std::vector<std::pair<std::string, Node>> alternatives{
           {"max", object("The worst case: max over the cases.", with({}))},
           {"mean", object("The weighted mean over the cases.", with({}))},
           {"ks", object("Kreisselmeier–Steinhauser smooth max: g_max + ln(Σ exp(ρ (g_i − "
@@ -253,7 +254,15 @@ Node aggregate_schema(const std::string& doc, const std::vector<Field>& more) {
           {"epigraph", object("Every case separately: minimize t subject to g_i ≤ t (objective, "
                               "ipopt only), or g_i ≤ limit for each case (constraint).",
                               with({}))},
-      });
+  };
+  if (design_variable) {
+    alternatives.emplace_back(
+        "design_variable",
+        object("Not a case metric: the value of a design variable, smaller is better (a cost, "
+               "e.g. the damper strength or the spoiler span).",
+               {required("variable", string("The design variable's name."))}));
+  }
+  return variant("aggregate", doc, std::move(alternatives));
 }
 
 Node metric_constraint_schema() {
@@ -319,11 +328,11 @@ std::vector<Field> with_fields(std::vector<Field> base, std::vector<Field> more)
   return base;
 }
 
-Node driver_schema() {
+/// The optimizers of one objective (NLopt, Ipopt): also the solver of every
+/// ε-constraint subproblem.
+std::vector<std::pair<std::string, Node>> optimizer_alternatives() {
   auto nlopt = [](const std::string& doc) { return object(doc, stop_fields(true)); };
-  return variant(
-      "algorithm", "The driver: an NLopt optimizer, Ipopt, or a design of experiments.",
-      {
+  return {
           {"nlopt_cobyla", nlopt("NLopt COBYLA: local, derivative-free, with constraints; a "
                                  "worst case (max) is solved in its epigraph form.")},
           {"nlopt_bobyqa", nlopt("NLopt BOBYQA: local, derivative-free, bounds only.")},
@@ -354,6 +363,11 @@ Node driver_schema() {
                                     .at_most(0.5)
                                     .dimensionless(),
                                 0.01)}))},
+  };
+}
+
+std::vector<std::pair<std::string, Node>> doe_alternatives() {
+  return {
           {"doe_full_factorial",
            object("Full factorial design: `levels` evenly spaced values of each variable "
                   "(bounds included), levels^n design points.",
@@ -378,7 +392,85 @@ Node driver_schema() {
                                             .at_most(1.0)
                                             .dimensionless(),
                                         0.1)}))},
-      });
+  };
+}
+
+/// The drivers of a study with two or three objectives (docs/theory/study.md §9).
+std::vector<std::pair<std::string, Node>> pareto_alternatives() {
+  Node solver = variant("algorithm",
+                        "The single-objective optimizer of every subproblem (anchors and "
+                        "ε levels); its max_evaluations is the budget of each subproblem.",
+                        optimizer_alternatives());
+  std::vector<Field> epsilon = stop_fields(false);
+  epsilon.erase(epsilon.begin());  // The budget is per subproblem (solver.max_evaluations).
+  epsilon.push_back(
+      optional("levels",
+               integer("ε levels of each further objective, evenly spaced strictly between "
+                       "its best and worst value over the anchors.")
+                   .in_range(1, 50)
+                   .dimensionless(),
+               7));
+  epsilon.push_back(
+      optional("solver", solver, json{{"algorithm", "nlopt_cobyla"}, {"max_evaluations", 40}}));
+  std::vector<Field> nsga2 = stop_fields(false);
+  nsga2.erase(nsga2.begin());  // The budget is population × (generations + 1).
+  nsga2.insert(
+      nsga2.end(),
+      {optional("population",
+                integer("Individuals per generation (a multiple of 4, pagmo's NSGA-II).")
+                    .in_range(8, 100000)
+                    .dimensionless(),
+                24),
+       optional("generations", integer("Generations evolved.").in_range(1, 100000).dimensionless(),
+                20),
+       optional("crossover_probability",
+                number("Simulated binary crossover probability.").in_range(0.0, 1.0).dimensionless(),
+                0.95),
+       optional("crossover_distribution_index",
+                number("SBX distribution index η_c.").in_range(1.0, 100.0).dimensionless(), 10.0),
+       optional_absent("mutation_probability",
+                       number("Polynomial mutation probability per variable.")
+                           .in_range(0.0, 1.0)
+                           .dimensionless(),
+                       "1 / (number of design variables)"),
+       optional("mutation_distribution_index",
+                number("Polynomial mutation distribution index η_m.")
+                    .in_range(1.0, 100.0)
+                    .dimensionless(),
+                20.0)});
+  Node nsga2_node = object(
+      "NSGA-II (pagmo2): seeded evolutionary search of the whole front, each generation "
+      "evaluated as one batch; population × (generations + 1) design points.",
+      nsga2);
+  nsga2_node.check(Check{"the population is a multiple of 4",
+                         [](const json& v, const std::string& ptr, const Report& report) {
+                           if (v.contains("population") && v["population"].is_number_integer() &&
+                               v["population"].get<long>() % 4 != 0) {
+                             report.add(ptr + "/population",
+                                        "expected a multiple of 4 (pagmo's NSGA-II pairs "
+                                        "parents in fours), got " +
+                                            v["population"].dump());
+                           }
+                         }});
+  return {
+      {"epsilon_constraint",
+       object("ε-constraint: minimize the first objective subject to every further objective ≤ "
+              "its ε level, over a grid of levels; each subproblem warm-started from its "
+              "neighbour, the chains of neighbours run side by side.",
+              epsilon)},
+      {"pagmo_nsga2", nsga2_node},
+  };
+}
+
+Node driver_schema() {
+  std::vector<std::pair<std::string, Node>> all = optimizer_alternatives();
+  for (auto* more : {doe_alternatives, pareto_alternatives}) {
+    for (auto& a : more()) all.push_back(std::move(a));
+  }
+  return variant("algorithm",
+                 "The driver: an NLopt optimizer, Ipopt or a design of experiments for one "
+                 "objective; ε-constraint or NSGA-II for two or three objectives.",
+                 std::move(all));
 }
 
 Node failure_policy_schema() {
@@ -486,31 +578,60 @@ void check_case_count(const json& v, const std::string& ptr, const Report& repor
   }
 }
 
-/// Aggregates that fit the driver: the epigraph objective needs Ipopt, Ipopt needs
-/// smooth aggregates.
 /// The driver's algorithm of a study document (absent driver: the default).
 std::string algorithm_of(const json& v) {
-  return v.contains("driver") ? v["driver"]["algorithm"].get<std::string>() : "nlopt_cobyla";
+  return v.contains("driver") ? v["driver"].value("algorithm", "nlopt_cobyla") : "nlopt_cobyla";
 }
 
+bool pareto_algorithm(const std::string& a) {
+  return a == "epsilon_constraint" || a == "pagmo_nsga2";
+}
+
+/// The optimizer that sees the aggregates: the driver, or the ε-constraint's solver.
+std::string optimizer_of(const json& v) {
+  const std::string a = algorithm_of(v);
+  if (a != "epsilon_constraint") return a;
+  const json& d = v["driver"];
+  return d.contains("solver") ? d["solver"].value("algorithm", "nlopt_cobyla") : "nlopt_cobyla";
+}
+
+/// (pointer, aggregate name) of the objective(s) and the metric constraints.
+std::vector<std::pair<std::string, std::string>> aggregates_of(const json& v,
+                                                               const std::string& ptr) {
+  std::vector<std::pair<std::string, std::string>> out;
+  auto add = [&](const json& a, const std::string& p) {
+    if (a.is_object() && a.contains("aggregate") && a["aggregate"].is_string()) {
+      out.emplace_back(p + "/aggregate", a["aggregate"].get<std::string>());
+    }
+  };
+  if (v.contains("objective")) add(v["objective"], ptr + "/objective");
+  for (std::size_t i = 0; v.contains("objectives") && i < v["objectives"].size(); ++i) {
+    add(v["objectives"][i], ptr + "/objectives/" + std::to_string(i));
+  }
+  return out;
+}
+
+/// Aggregates that fit the driver: the epigraph objective needs Ipopt, Ipopt needs
+/// smooth aggregates.
 void check_aggregates(const json& v, const std::string& ptr, const Report& report) {
-  const std::string algorithm = algorithm_of(v);
+  const std::string algorithm = optimizer_of(v);
   const bool ipopt = algorithm == "ipopt";
-  const std::string objective = v["objective"]["aggregate"].get<std::string>();
-  if (objective == "epigraph" && !ipopt) {
-    report.add(ptr + "/objective/aggregate",
-               "the epigraph objective is the gradient-based form of \"max\" and needs the "
-               "\"ipopt\" driver; with \"" +
-                   algorithm + "\" use \"max\"");
-  }
   auto nonsmooth = [](const std::string& a) { return a == "max" || a == "cvar"; };
-  if (!ipopt) return;
-  if (nonsmooth(objective)) {
-    report.add(ptr + "/objective/aggregate",
-               "ipopt needs a smooth objective: \"epigraph\" (for the worst case), \"ks\" or "
-               "\"mean\", got \"" +
-                   objective + "\"");
+  for (const auto& [p, a] : aggregates_of(v, ptr)) {
+    if (a == "epigraph" && !ipopt) {
+      report.add(p,
+                 "the epigraph objective is the gradient-based form of \"max\" and needs the "
+                 "\"ipopt\" optimizer; with \"" +
+                     algorithm + "\" use \"max\"");
+    }
+    if (ipopt && nonsmooth(a)) {
+      report.add(p,
+                 "ipopt needs a smooth objective: \"epigraph\" (for the worst case), \"ks\" or "
+                 "\"mean\", got \"" +
+                     a + "\"");
+    }
   }
+  if (!ipopt) return;
   for (std::size_t i = 0;
        v.contains("constraints_on_metrics") && i < v["constraints_on_metrics"].size(); ++i) {
     const std::string a = v["constraints_on_metrics"][i]["aggregate"].get<std::string>();
@@ -520,6 +641,52 @@ void check_aggregates(const json& v, const std::string& ptr, const Report& repor
                  "got \"" +
                      a + "\"");
     }
+  }
+}
+
+/// One objective for one-objective drivers, two or three for the Pareto drivers.
+void check_objectives(const json& v, const std::string& ptr, const Report& report) {
+  const bool one = v.contains("objective"), many = v.contains("objectives");
+  const std::string algorithm = algorithm_of(v);
+  if (one == many) {
+    report.add(ptr, "expected exactly one of \"objective\" (one objective) and \"objectives\" "
+                    "(two or three, for a Pareto front), got " +
+                        std::string(one ? "both" : "neither"));
+    return;
+  }
+  if (one && pareto_algorithm(algorithm)) {
+    report.add(ptr + "/driver/algorithm",
+               "\"" + algorithm + "\" computes a Pareto front and needs \"objectives\" (two or "
+               "three) instead of \"objective\"");
+  }
+  if (!many) return;
+  if (!pareto_algorithm(algorithm)) {
+    report.add(ptr + "/objectives",
+               "two or more objectives need a Pareto driver (\"epsilon_constraint\" or "
+               "\"pagmo_nsga2\"), the driver is \"" +
+                   algorithm + "\"");
+  }
+  const json& list = v["objectives"];
+  const std::vector<std::string> names = variable_names(v);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const json& o = list[i];
+    if (!o.is_object() || o.value("aggregate", "") != "design_variable") continue;
+    const std::string p = ptr + "/objectives/" + std::to_string(i);
+    if (i == 0) {
+      report.add(p + "/aggregate",
+                 "the first objective is the one minimized in every subproblem and must be a "
+                 "case metric; put the design variable later in the list");
+    }
+    const std::string name = o.value("variable", "");
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      report.add(p + "/variable", "no design variable is named \"" + name + "\"");
+    }
+  }
+  if (v.contains("pareto") && v["pareto"].contains("hypervolume_reference") &&
+      v["pareto"]["hypervolume_reference"].size() != list.size()) {
+    report.add(ptr + "/pareto/hypervolume_reference",
+               "expected one value per objective (" + std::to_string(list.size()) + "), got " +
+                   std::to_string(v["pareto"]["hypervolume_reference"].size()));
   }
 }
 
@@ -539,6 +706,17 @@ void check_doe_size(const json& v, const std::string& ptr, const Report& report)
                "the " + algorithm + " design has " + json(points).dump() +
                    " design points, more than max_evaluations (" + json(budget).dump() + ")");
   }
+}
+
+Node pareto_schema() {
+  return object(
+      "How the Pareto front of a study with two or three objectives is reported.",
+      {optional_absent("hypervolume_reference",
+                       array(number("In the objective's unit.").dimensionless(),
+                             "The reference point of the hypervolume, one value per objective "
+                             "(give the same one to compare two fronts by their hypervolume)."),
+                       "per objective, the worst value over the front and the baseline plus "
+                       "10 % of the front's range")});
 }
 
 Node make_study_schema() {
@@ -566,9 +744,20 @@ Node make_study_schema() {
                    array(extra_case_schema(), "Explicit cases after the matrix's, in order.")
                        .check(distinct_names("extra case")),
                    json::array()),
-          required(
+          optional_absent(
               "objective",
-              aggregate_schema("The objective, minimized: an aggregate of a case metric.", {})),
+              aggregate_schema("The objective, minimized: an aggregate of a case metric.", {}),
+              "the study has \"objectives\""),
+          optional_absent(
+              "objectives",
+              array(aggregate_schema("One objective of a Pareto study, minimized: an aggregate "
+                                     "of a case metric or a design variable's value.",
+                                     {}, true),
+                    "Two or three objectives traded against each other (a Pareto study); the "
+                    "first is the one an ε-constraint subproblem minimizes.")
+                  .items_between(2, 3),
+              "the study has one \"objective\""),
+          optional_absent("pareto", pareto_schema(), "no Pareto front (one objective)"),
           optional("constraints_on_metrics",
                    array(metric_constraint_schema(), "Constraints on aggregates of case metrics."),
                    json::array()),
@@ -581,6 +770,7 @@ Node make_study_schema() {
   n.check(Check{"constraints name two different design variables and can hold within the bounds",
                 check_constraints});
   n.check(Check{"at most " + std::to_string(kMaxStudyCases) + " cases", check_case_count});
+  n.check(Check{"one objective, or two or three with a Pareto driver", check_objectives});
   n.check(
       Check{"the epigraph objective needs ipopt; ipopt needs smooth aggregates", check_aggregates});
   n.check(Check{"a design of experiments fits in max_evaluations", check_doe_size});

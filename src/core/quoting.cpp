@@ -1,5 +1,8 @@
 #include "core/quoting.hpp"
 
+#include <charconv>
+#include <cmath>
+
 namespace bladesail {
 
 namespace {
@@ -53,6 +56,13 @@ std::string html_escape(std::string_view text) {
   return out;
 }
 
+std::string shortest_number(double x) {
+  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, r.ptr);
+}
+
 }  // namespace bladesail
 
 namespace bladesail {
@@ -67,6 +77,13 @@ std::string csv_field(std::string_view text) {
     out += c;
   }
   return out + "\"";
+}
+
+std::string shortest_number(double x) {
+  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, r.ptr);
 }
 
 }  // namespace bladesail

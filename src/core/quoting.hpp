@@ -26,4 +26,8 @@ std::string html_escape(std::string_view text);
 /// a space; otherwise enclosed in double quotes with every " doubled.
 std::string csv_field(std::string_view text);
 
+/// The shortest text that reads back as exactly `x` ("40", "22.5", "1e-07");
+/// "nan", "inf", "-inf" for the non-finite (CSV cells, case ids).
+std::string shortest_number(double x);
+
 }  // namespace bladesail
