@@ -20,10 +20,14 @@ namespace bladesail::optim {
 
 /// One single-objective subproblem of the ε-constraint method.
 struct ParetoSubproblem {
-  /// "anchor": minimize objective `objective` alone; "level": minimize the
-  /// first objective with every further objective j ≤ epsilon[j − 1].
+  /// "anchor": minimize objective `objective` alone; "tie-break": minimize
+  /// `objective` with the anchor's own objective (and those of its earlier
+  /// tie-breaks) kept at the values reached, so that the anchor is not
+  /// weakly dominated; "level": minimize the first objective with every
+  /// further objective j ≤ epsilon[j − 1].
   std::string role;
-  std::size_t objective = 0;
+  std::size_t objective = 0;       ///< The one minimized.
+  std::optional<std::size_t> anchor;  ///< Anchor and tie-break: the anchor's objective.
   std::vector<double> epsilon;
   std::size_t chain = 0;  ///< Subproblems of a chain are warm-started one from the other.
   DriverTermination termination = DriverTermination::kCompleted;

@@ -15,18 +15,24 @@ namespace {
 
 using nlohmann::json;
 
-/// Index in CaseOutcome::values of further objective j's metric.
+/// Objective j of the study (0: the first), as a Pareto study lists them.
+Objective objective_of(const Study& s, std::size_t j) {
+  return j == 0 ? Objective{s.objective, std::nullopt} : s.secondary_objectives[j - 1];
+}
+
+/// Index in CaseOutcome::values of objective j's metric (j a metric objective).
 std::size_t metric_index(const Study& s, std::size_t j) {
+  if (j == 0) return 0;
   std::size_t m = 1 + s.metric_constraints.size();
-  for (std::size_t k = 0; k < j; ++k) {
-    if (!s.secondary_objectives[k].variable) ++m;
+  for (std::size_t k = 1; k < j; ++k) {
+    if (!s.secondary_objectives[k - 1].variable) ++m;
   }
   return m;
 }
 
 /// One ε-constraint subproblem as its driver sees it: minimize objective
-/// `minimize` (0, or 1 + j for further objective j, a metric), with further
-/// objective j ≤ epsilon[j] where given, the study's constraints kept.
+/// `minimize` (any objective, 0 the first) with objective j ≤ epsilon[j]
+/// where given, the study's own constraints kept.
 class Subproblem {
  public:
   Subproblem(const Study& study, const DriverOptions& solver, std::size_t minimize,
@@ -38,10 +44,11 @@ class Subproblem {
   DriverProblem shape() const {
     DriverProblem p = problem_shape(study_);
     const std::size_t n_cases = study_.cases.size();
-    p.terms = per_case_terms(minimized()) ? n_cases : 1;
+    const Objective minimized = objective_of(study_, minimize_);
+    p.terms = !minimized.variable && per_case_terms(minimized.of) ? n_cases : 1;
     for (std::size_t j = 0; j < epsilon_.size(); ++j) {
       if (!epsilon_[j]) continue;
-      const Objective& o = study_.secondary_objectives[j];
+      const Objective o = objective_of(study_, j);
       if (o.variable) p.linear_constraints.push_back(p.constraints);
       p.constraints += !o.variable && o.of.aggregate == Aggregate::kEpigraph ? n_cases : 1;
     }
@@ -51,15 +58,13 @@ class Subproblem {
   PointValue value(const PointEvaluation& p, const std::vector<double>& limits) const {
     PointValue v = driver_value(study_, p, limits);
     if (!v.ok) return v;
-    if (minimize_ == 0) {
-      v.terms = per_case_terms(minimized()) ? per_case(p, 0) : std::vector<double>{p.objective};
-    } else {
-      v.terms = per_case_terms(minimized()) ? per_case(p, metric_index(study_, minimize_ - 1))
-                                            : std::vector<double>{p.objectives[minimize_]};
-    }
+    const Objective minimized = objective_of(study_, minimize_);
+    v.terms = !minimized.variable && per_case_terms(minimized.of)
+                  ? per_case(p, metric_index(study_, minimize_))
+                  : std::vector<double>{p.objectives[minimize_]};
     for (std::size_t j = 0; j < epsilon_.size(); ++j) {
       if (!epsilon_[j]) continue;
-      const Objective& o = study_.secondary_objectives[j];
+      const Objective o = objective_of(study_, j);
       if (o.variable) {
         v.constraints.push_back((p.x[*o.variable] - *epsilon_[j]) /
                                 study_.variables[*o.variable].scale);
@@ -68,7 +73,7 @@ class Subproblem {
           v.constraints.push_back(normalized(g, *epsilon_[j]));
         }
       } else {
-        v.constraints.push_back(normalized(p.objectives[j + 1], *epsilon_[j]));
+        v.constraints.push_back(normalized(p.objectives[j], *epsilon_[j]));
       }
     }
     return v;
@@ -78,19 +83,15 @@ class Subproblem {
   /// that meets the bounds the subproblem adds on variables).
   std::vector<double> clipped(std::vector<double> x) const {
     for (std::size_t j = 0; j < epsilon_.size(); ++j) {
-      const Objective& o = study_.secondary_objectives[j];
+      const Objective o = objective_of(study_, j);
       if (epsilon_[j] && o.variable) x[*o.variable] = std::min(x[*o.variable], *epsilon_[j]);
     }
     return x;
   }
 
  private:
-  std::string algorithm() const { return solver_.algorithm; }
   bool per_case_terms(const MetricAggregate& a) const {
     return optim::per_case_terms(a, solver_.algorithm);
-  }
-  const MetricAggregate& minimized() const {
-    return minimize_ == 0 ? study_.objective : study_.secondary_objectives[minimize_ - 1].of;
   }
 
   const Study& study_;
@@ -122,29 +123,45 @@ class EpsilonConstraint {
       : run_(run), study_(run.study()), control_(control), solver_(solver_options(study_)) {}
 
   DriverResult solve(ParetoResult& r) {
+    DriverResult d = run_subproblems(r);
+    // The candidates: the anchors' final designs and every level's best (also
+    // of a run that stopped early: what was found is reported).
+    for (std::size_t i = 0; i <= study_.secondary_objectives.size(); ++i) {
+      if (const auto at = anchor_design(r, i)) r.candidates.push_back(*at);
+    }
+    for (const ParetoSubproblem& p : r.subproblems) {
+      if (p.role == "level" && p.best) r.candidates.push_back(*p.best);
+    }
+    return d;
+  }
+
+ private:
+  DriverResult run_subproblems(ParetoResult& r) {
     const std::size_t m = 1 + study_.secondary_objectives.size();
     // Anchors: every metric objective minimized alone, side by side.
     std::vector<Chain> anchors;
     for (std::size_t i = 0; i < m; ++i) {
-      if (i > 0 && study_.secondary_objectives[i - 1].variable) continue;
-      add(r, "anchor", i, {}, anchors.size(), std::vector<std::optional<double>>(m - 1));
+      if (objective_of(study_, i).variable) continue;
+      add(r, "anchor", i, {}, anchors.size(), std::vector<std::optional<double>>(m));
+      r.subproblems.back().anchor = i;
       anchors.push_back({{r.subproblems.size() - 1}, study_.initial()});
     }
     run_chains(r, anchors);
     if (const auto stop = stopped(r)) return *stop;
-    const ParetoSubproblem& first = r.subproblems.front();
-    if (!first.best) {
+    if (!r.subproblems.front().best) {
       return {DriverTermination::kSolverFailure,
               "the anchor of the first objective found no feasible design: no front",
               std::nullopt, {}, 0};
     }
-    std::vector<Chain> chains = level_chains(r);
-    run_chains(r, chains);
+    for (std::size_t stage = 1; stage < m; ++stage) {
+      run_chains(r, tie_breaks(r, stage));
+      if (const auto stop = stopped(r)) return *stop;
+    }
+    run_chains(r, level_chains(r));
     if (const auto stop = stopped(r)) return *stop;
     return {DriverTermination::kCompleted, "every subproblem solved", std::nullopt, {}, 0};
   }
 
- private:
   void add(ParetoResult& r, const char* role, std::size_t objective, std::vector<double> epsilon,
            std::size_t chain, std::vector<std::optional<double>> bounds) {
     ParetoSubproblem p;
@@ -156,22 +173,51 @@ class EpsilonConstraint {
     views_.emplace_back(study_, solver_, objective, std::move(bounds));
   }
 
-  /// The anchor of objective i (its subproblem), if any.
-  const ParetoSubproblem* anchor(const ParetoResult& r, std::size_t i) const {
-    for (const ParetoSubproblem& p : r.subproblems) {
-      if (p.role == "anchor" && p.objective == i) return &p;
+  /// Lexicographic anchors, stage `stage` (1 … m − 1): each anchor's design
+  /// so far is the start of a subproblem minimizing the anchor's stage-th
+  /// other objective, with its own objective and those of the earlier stages
+  /// kept at most at the values reached. A minimum of one objective alone
+  /// may be weakly dominated (ZDT1's f1 = 0 holds for every x2); the tie-breaks
+  /// make the anchors efficient, and the ε range their span.
+  std::vector<Chain> tie_breaks(ParetoResult& r, std::size_t stage) {
+    const std::size_t m = 1 + study_.secondary_objectives.size();
+    std::vector<Chain> chains;
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::optional<std::size_t> at = anchor_design(r, i);
+      if (!at) continue;
+      std::vector<std::size_t> order{i};  // Kept, then minimized in turn.
+      for (std::size_t j = 0; j < m; ++j) {
+        if (j != i) order.push_back(j);
+      }
+      const std::vector<double>& f = run_.summary().history[*at].objectives;
+      std::vector<std::optional<double>> bounds(m);
+      for (std::size_t q = 0; q < stage; ++q) bounds[order[q]] = f[order[q]];
+      add(r, "tie-break", order[stage], {}, chains.size(), bounds);
+      r.subproblems.back().anchor = i;
+      chains.push_back({{r.subproblems.size() - 1}, design(*at)});
     }
-    return nullptr;
+    return chains;
+  }
+
+  /// The final design of objective i's anchor (after its tie-breaks), if any.
+  std::optional<std::size_t> anchor_design(const ParetoResult& r, std::size_t i) const {
+    std::optional<std::size_t> best;
+    for (const ParetoSubproblem& p : r.subproblems) {
+      if (p.role != "level" && p.anchor == i && p.best) best = p.best;
+    }
+    return best;
   }
 
   /// The ε levels of further objective j: `levels` values strictly between its
-  /// best and worst over the anchors (one value when that range is empty).
+  /// best and worst over the anchors' final designs (one value when that
+  /// range is empty).
   std::vector<double> levels(const ParetoResult& r, std::size_t j) const {
     const Objective& o = study_.secondary_objectives[j];
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const ParetoSubproblem& p : r.subproblems) {
-      if (!p.best) continue;
-      const double v = run_.summary().history[*p.best].objectives[j + 1];
+    for (std::size_t i = 0; i <= study_.secondary_objectives.size(); ++i) {
+      const std::optional<std::size_t> at = anchor_design(r, i);
+      if (!at) continue;
+      const double v = run_.summary().history[*at].objectives[j + 1];
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }
@@ -188,10 +234,9 @@ class EpsilonConstraint {
     const std::size_t further = study_.secondary_objectives.size();
     std::vector<std::vector<double>> eps;
     for (std::size_t j = 0; j < further; ++j) eps.push_back(levels(r, j));
-    const std::vector<double> first_anchor = design(*r.subproblems.front().best);
-    const ParetoSubproblem* swept_anchor = anchor(r, 1);
-    const std::vector<double> tight_start =
-        swept_anchor && swept_anchor->best ? design(*swept_anchor->best) : first_anchor;
+    const std::vector<double> first_anchor = design(*anchor_design(r, 0));
+    const std::optional<std::size_t> swept_anchor = anchor_design(r, 1);
+    const std::vector<double> tight_start = swept_anchor ? design(*swept_anchor) : first_anchor;
     const std::size_t rows = further == 2 ? eps[1].size() : 1;
     std::vector<Chain> chains;
     for (std::size_t row = 0; row < rows; ++row) {
@@ -202,7 +247,8 @@ class EpsilonConstraint {
         for (std::size_t k : ks) {
           std::vector<double> e{eps[0][k]};
           if (further == 2) e.push_back(eps[1][row]);
-          std::vector<std::optional<double>> bounds(e.begin(), e.end());
+          std::vector<std::optional<double>> bounds{std::nullopt};
+          bounds.insert(bounds.end(), e.begin(), e.end());
           add(r, "level", 0, e, chains.size(), bounds);
           c.subproblems.push_back(r.subproblems.size() - 1);
         }
@@ -225,13 +271,31 @@ class EpsilonConstraint {
       tasks.push_back([this, &r, &c](const LockstepRequest& request) {
         std::vector<double> start = c.start;
         for (std::size_t k : c.subproblems) {
-          solve_one(r.subproblems[k], views_[k], start, request);
+          solve_one(r.subproblems[k], views_[k], best_known(views_[k], start), request);
           if (r.subproblems[k].best) start = design(*r.subproblems[k].best);
           if (ends_chain(r.subproblems[k].termination)) return;
         }
       });
     }
     run_lockstep(tasks, [this](const LockstepBatch& xs) { run_.evaluate(xs); });
+  }
+
+  /// The warm start of a subproblem: the evaluated design it likes best among
+  /// those meeting its bounds and the study's constraints, else `fallback`
+  /// (its predecessor's best). A solver started at a feasible design need not
+  /// search for one, and the designs other subproblems found are not wasted.
+  std::vector<double> best_known(const Subproblem& view, std::vector<double> fallback) const {
+    const StudySummary& s = run_.summary();
+    std::optional<std::size_t> best;
+    double best_value = 0.0;
+    for (std::size_t i = 0; i < s.history.size(); ++i) {
+      const PointValue v = view.value(s.history[i], s.constraint_limits);
+      if (v.feasible() && (!best || v.objective() < best_value)) {
+        best = i;
+        best_value = v.objective();
+      }
+    }
+    return best ? s.history[*best].x : fallback;
   }
 
   static bool ends_chain(DriverTermination t) {
@@ -327,9 +391,6 @@ DriverResult solve_pareto(StudyRun& run, const DriverProblem& control) {
   DriverResult result;
   if (r.method == "epsilon_constraint") {
     result = EpsilonConstraint(run, control).solve(r);
-    for (const ParetoSubproblem& p : r.subproblems) {
-      if (p.best) r.candidates.push_back(*p.best);
-    }
   } else {
     result = run_nsga2(run, control, r.candidates, r.generations);
   }

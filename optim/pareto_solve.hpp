@@ -2,10 +2,12 @@
 // (docs/theory/study.md §9), run by solve() after the baseline:
 //
 //  * ε-constraint: anchors first (each metric objective minimized alone,
-//    side by side), then a grid of ε levels of the further objectives,
-//    `levels` per objective evenly spaced strictly between their best and
-//    worst values over the anchors (a design-variable objective: between its
-//    lower bound and its largest value over the anchors). Each level is the
+//    side by side), each made lexicographic by tie-breaks (the other
+//    objectives minimized in turn, the anchor's own kept at its minimum), so
+//    that no anchor is weakly dominated; then a grid of ε levels of the
+//    further objectives, `levels` per objective evenly spaced strictly
+//    between their best and worst values over the anchors (a design-variable
+//    objective: between its lower bound and its largest value over the anchors). Each level is the
 //    subproblem "minimize the first objective, every further objective ≤ its
 //    ε, the study's own constraints kept", solved by the study's `solver`.
 //    Levels form rows (one per combination of the later objectives' levels,

@@ -134,7 +134,16 @@ const char* constraint_status(double value, double limit) {
 std::string StudySummary::one_line(const Study& study) const {
   std::ostringstream o;
   o << termination_name(termination) << ": ";
-  if (best && values[*best].ok) {
+  if (pareto && best) {
+    // The knee stands for the front; the front's size says how much more there is.
+    const std::vector<std::string> labels = objective_labels(study);
+    o << "front of " << pareto->front.size() << " designs, knee";
+    for (std::size_t j = 0; j < labels.size(); ++j) {
+      o << (j ? ", " : " ") << labels[j] << " " << number(history[*best].objectives[j]);
+    }
+  } else if (pareto) {
+    o << "no feasible design, no front";
+  } else if (best && values[*best].ok) {
     o << objective_label(study) << " " << number(history[*best].objective);
     if (history.front().ok) o << " (baseline " << number(history.front().objective) << ")";
     if (!values[*best].feasible()) o << ", INFEASIBLE";

@@ -8,6 +8,7 @@
 #include "core/quoting.hpp"
 #include "core/version.hpp"
 #include "optim/aggregate.hpp"
+#include "optim/pareto_outputs.hpp"
 
 namespace bladesail::optim {
 
@@ -196,9 +197,16 @@ void write_study_outputs(const Study& study, const StudySummary& s, const fs::pa
   write_file_atomic(dir / "convergence.gp",
                     convergence_gnuplot_script(title, objective_label(study)));
   write_file_atomic(dir / "cases.gp", cases_gnuplot_script(title, study.objective.metric));
-  write_file_atomic(dir / "summary.txt", (incomplete_note.empty() ? "" : incomplete_note + "\n\n") +
-                                             s.full_report(study));
+  std::string report = s.full_report(study);
+  if (s.pareto) {
+    write_pareto_outputs(study, s, dir);
+    report += pareto_report(study, s);
+  }
+  write_file_atomic(dir / "summary.txt",
+                    (incomplete_note.empty() ? "" : incomplete_note + "\n\n") + report);
   json doc = optimum_json(study, s);
+  // A Pareto study's optimum is its knee design; the front is in pareto.json.
+  if (s.pareto) doc["pareto"] = "pareto.json";
   doc["record"] = "study.sqlite";
   if (!incomplete_note.empty()) doc["incomplete"] = incomplete_note;
   // optimum.json last: it says how the study ended.

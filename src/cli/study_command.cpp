@@ -2,7 +2,8 @@
 // [--json]`: runs a design study (optim/solve.hpp) and writes its outputs
 // (optim/study_outputs.hpp) in DIR: optimum.json, optimum_rotor.json,
 // optimum_case.json, history.csv, cases.csv, summary.txt, the gnuplot
-// scripts and, where gnuplot is present, convergence.svg and cases.svg.
+// scripts and, where gnuplot is present, convergence.svg and cases.svg; a
+// Pareto study also pareto.csv, pareto.json, pareto.gp and pareto.svg.
 //
 // Every case evaluation is recorded in DIR/study.sqlite as it finishes, and
 // DIR/study_definition.json holds the completed study it belongs to. Without
@@ -126,9 +127,14 @@ void print_outcome(const optim::Study& study, const optim::StudySummary& s, cons
                    bool drawn, std::ostream& os, std::ostream& err) {
   os << study.name << "\n  " << s.one_line(study) << "\n"
      << "  results: " << (out / "optimum.json").string() << ", " << (out / "summary.txt").string()
-     << ", " << (out / "history.csv").string() << "\n"
-     << "  plots: " << (out / "convergence.svg").string() << ", " << (out / "cases.svg").string()
-     << (drawn ? "" : " (not drawn)") << "\n";
+     << ", " << (out / "history.csv").string() << "\n";
+  if (s.pareto) {
+    os << "  front: " << s.pareto->front.size() << " designs in " << (out / "pareto.csv").string()
+       << ", " << (out / "pareto.json").string() << "\n";
+  }
+  os << "  plots: " << (out / "convergence.svg").string() << ", " << (out / "cases.svg").string()
+     << (s.pareto ? ", " + (out / "pareto.svg").string() : "") << (drawn ? "" : " (not drawn)")
+     << "\n";
   if (s.success()) return;
   err << "bladesail study: exit " << exit_code(s) << ": " << optim::termination_name(s.termination)
       << (s.message.empty() ? "" : ": " + s.message);
@@ -144,7 +150,8 @@ int run_study(const Options& o, const Streams& io) {
   prepare_output_dir(out, "--out");
   check_definition(study, o, io.err);
   remove_stale_files({out / "convergence.svg", out / "cases.svg", out / "convergence_gnuplot.log",
-                      out / "cases_gnuplot.log"});
+                      out / "cases_gnuplot.log", out / "pareto.csv", out / "pareto.json",
+                      out / "pareto.gp", out / "pareto.svg", out / "pareto_gnuplot.log"});
   const InterruptHandlers handlers;
   optim::StudyOptions options;
   options.threads = o.threads;
@@ -161,7 +168,8 @@ int run_study(const Options& o, const Streams& io) {
   optim::write_study_outputs(study, s, out, note);
   const bool drawn = s.best &&
                      draw_plot(out, "convergence.gp", "convergence.svg", "study", io.err) &&
-                     draw_plot(out, "cases.gp", "cases.svg", "study", io.err);
+                     draw_plot(out, "cases.gp", "cases.svg", "study", io.err) &&
+                     (!s.pareto || draw_plot(out, "pareto.gp", "pareto.svg", "study", io.err));
   if (o.json) {
     io.out << optim::optimum_json(study, s).dump(2) << "\n";
   } else {

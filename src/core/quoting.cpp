@@ -79,11 +79,4 @@ std::string csv_field(std::string_view text) {
   return out + "\"";
 }
 
-std::string shortest_number(double x) {
-  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, r.ptr);
-}
-
 }  // namespace bladesail
