@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -89,6 +90,70 @@ TEST(ResumeAfterSigkill, SameOptimumAndOneRowPerDistinctEvaluation) {
     EXPECT_EQ(runs.load(), 0);
   }
   EXPECT_EQ(EvaluationRecorder(dir / "study.sqlite").size(), distinct);
+  fs::remove_all(dir);
+}
+
+std::optional<double> zdt1_f2(const testing::AnalyticPoint& p) {
+  std::this_thread::sleep_for(std::chrono::microseconds(800));
+  const double f1 = p.u / 4, g = 1 + 9 * (p.v / 4);
+  return g * (1 - std::sqrt(f1 / g));
+}
+
+/// The x of every design of the final population, in population order.
+std::vector<std::vector<double>> population(const StudySummary& s) {
+  std::vector<std::vector<double>> xs;
+  for (std::size_t i : s.pareto->candidates) xs.push_back(s.history[i].x);
+  return xs;
+}
+
+TEST(ResumeAfterSigkill, Nsga2ReachesTheSameFinalPopulation) {
+  const fs::path dir = fs::temp_directory_path() / "bladesail_resume_kill_nsga2";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  json doc = testing::analytic_study(
+      {{"algorithm", "pagmo_nsga2"}, {"population", 16}, {"generations", 8}, {"seed", 3}});
+  doc.erase("objective");
+  doc["objectives"] = {{{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}},
+                       {{"metric", "max_up_tip_pct_R"}, {"aggregate", "max"}}};
+  std::ofstream(dir / "study.json") << doc.dump();
+  const Study study = load_study(dir / "study.json");
+
+  StudyOptions plain;
+  plain.runner = testing::analytic_runner(
+      [](const testing::AnalyticPoint& p) -> std::optional<double> { return p.u / 4; }, zdt1_f2);
+  const StudySummary reference = solve(study, plain);
+  ASSERT_TRUE(reference.success()) << reference.message;
+
+  StudyOptions recorded = plain;
+  recorded.record = dir / "study.sqlite";
+  int kills = 0;
+  bool finished = false;
+  for (int attempt = 0; attempt < 60 && !finished; ++attempt) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const StudySummary s = solve(study, recorded);
+      _exit(s.success() ? 0 : 3);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5 + (attempt * 17) % 43));
+    kill(child, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    if (WIFEXITED(status)) {
+      ASSERT_EQ(WEXITSTATUS(status), 0);
+      finished = true;
+    } else {
+      ASSERT_TRUE(WIFSIGNALED(status));
+      ++kills;
+    }
+  }
+  EXPECT_GE(kills, 3);
+  const StudySummary resumed = solve(study, recorded);
+  ASSERT_TRUE(resumed.success()) << resumed.message;
+  EXPECT_EQ(population(resumed), population(reference));
+  EXPECT_EQ(resumed.pareto->front, reference.pareto->front);
+  EXPECT_EQ(resumed.pareto->hypervolume, reference.pareto->hypervolume);
+  EXPECT_EQ(EvaluationRecorder(dir / "study.sqlite").size(), reference.history.size());
   fs::remove_all(dir);
 }
 
