@@ -146,9 +146,14 @@ FailurePolicy read_failure_policy(const json& j) {
   return p;
 }
 
-/// The driver block; `objectives` sets the budget of the Pareto drivers (their
-/// max_evaluations is the most design points the whole front may take).
-DriverOptions read_driver(const json& j, std::size_t objectives) {
+/// The driver block; the objectives set the budget of the Pareto drivers (their
+/// max_evaluations is the most design points the whole front may take: for
+/// ε-constraint, each metric objective's anchor and its m − 1 tie-breaks, and
+/// the levels^(m − 1) levels, each at most solver.max_evaluations).
+DriverOptions read_driver(const json& j, const Study& s) {
+  const std::size_t objectives = 1 + s.secondary_objectives.size();
+  long anchors = 1;
+  for (const Objective& o : s.secondary_objectives) anchors += o.variable ? 0 : 1;
   DriverOptions d;
   d.algorithm = j["algorithm"].get<std::string>();
   if (d.algorithm == "pagmo_nsga2") {
@@ -157,8 +162,8 @@ DriverOptions read_driver(const json& j, std::size_t objectives) {
     const long levels = j["levels"].get<long>();
     long grid = 1;
     for (std::size_t k = 1; k < objectives; ++k) grid *= levels;
-    d.max_evaluations =
-        (static_cast<long>(objectives) + grid) * j["solver"]["max_evaluations"].get<long>();
+    d.max_evaluations = (anchors * static_cast<long>(objectives) + grid) *
+                        j["solver"]["max_evaluations"].get<long>();
   } else {
     d.max_evaluations = j["max_evaluations"].get<long>();
   }
@@ -590,7 +595,7 @@ Study load_study(const fs::path& file) {
     }
     s.metric_constraints.push_back(mc);
   }
-  s.driver = read_driver(d["driver"], 1 + s.secondary_objectives.size());
+  s.driver = read_driver(d["driver"], s);
   s.failure_policy = read_failure_policy(d["failure_policy"]);
   s.cases = expand_cases(s);
   std::vector<InputIssue> issues;

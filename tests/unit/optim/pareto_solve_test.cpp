@@ -135,8 +135,10 @@ TEST_F(ParetoSolveTest, EpsilonConstraintFindsEveryLevelOfTheTwoBowls) {
   EXPECT_EQ(*s.pareto->knee, 6u);
   EXPECT_EQ(*s.best, s.pareto->front[6]);
   EXPECT_NEAR(s.history[*s.best].x[0], 2.0, 1e-3);
-  // Two anchors, their tie-breaks and seven levels.
+  // Two anchors, their tie-breaks and seven levels, within their budget.
   EXPECT_EQ(s.pareto->subproblems.size(), 11u);
+  EXPECT_EQ(study.driver.max_evaluations, (2 * 2 + 7) * 300);
+  EXPECT_LE(s.driver_evaluations, study.driver.max_evaluations);
   for (const ParetoSubproblem& p : s.pareto->subproblems) {
     EXPECT_EQ(p.termination, DriverTermination::kConverged) << p.message;
   }
