@@ -42,11 +42,18 @@ std::string front_role(const Study& study, const StudySummary& s, std::size_t k)
   return role;
 }
 
+/// "P1" for front position 0 (built by append: GCC 12 warns falsely on "P" + string).
+std::string front_label(std::size_t k) {
+  std::string label = "P";
+  label += std::to_string(k + 1);
+  return label;
+}
+
 std::vector<Row> rows(const Study& study, const StudySummary& s) {
   const ParetoResult& r = *s.pareto;
   std::vector<Row> out;
   for (std::size_t k = 0; k < r.front.size(); ++k) {
-    out.push_back({"P" + std::to_string(k + 1), front_role(study, s, k), r.front[k], true});
+    out.push_back({front_label(k), front_role(study, s, k), r.front[k], true});
   }
   const bool base_on_front = std::find(r.front.begin(), r.front.end(), 0) != r.front.end();
   out.push_back({"baseline", "baseline", 0, base_on_front});
@@ -157,7 +164,7 @@ json pareto_json(const Study& study, const StudySummary& s) {
     j["reason"] = "no feasible design among the " + std::to_string(r.candidates.size()) +
                   " candidates: no front";
   } else {
-    j["knee"] = {{"label", "P" + std::to_string(*r.knee + 1)},
+    j["knee"] = {{"label", front_label(*r.knee)},
                  {"design_point", r.front[*r.knee]},
                  {"distance", r.knee_distance}};
     j["hypervolume"] = {{"value", r.hypervolume},

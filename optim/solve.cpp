@@ -120,7 +120,9 @@ std::string objective_label(const Study& study) { return metric_label(study.obje
 std::vector<std::string> objective_labels(const Study& study) {
   std::vector<std::string> labels{objective_label(study)};
   for (const Objective& o : study.secondary_objectives) {
-    labels.push_back(o.variable ? study.variables[*o.variable].name : metric_label(o.of));
+    // "value of NAME": never the same as the variable's own column in pareto.csv.
+    labels.push_back(o.variable ? "value of " + study.variables[*o.variable].name
+                                : metric_label(o.of));
   }
   return labels;
 }

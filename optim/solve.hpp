@@ -85,7 +85,7 @@ struct StudySummary {
 std::string metric_label(const MetricAggregate& m);
 /// The label of the study's (first) objective.
 std::string objective_label(const Study& study);
-/// Every objective's label; a design variable objective by the variable's name.
+/// Every objective's label; a design variable objective "value of NAME".
 std::vector<std::string> objective_labels(const Study& study);
 
 /// A metric constraint's state at a value: "violated" (beyond the limit by

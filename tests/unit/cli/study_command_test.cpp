@@ -192,5 +192,57 @@ TEST_F(StudyCommandTest, AnInvalidDesignPointExitsTwoNamingTheVariable) {
   EXPECT_NE(r.err.find("knot"), std::string::npos) << r.err;
 }
 
+TEST_F(StudyCommandTest, AParetoStudyWritesItsFrontWithTheKneeAsTheOptimum) {
+  const json edits = {
+      {"objective", nullptr},
+      {"objectives",
+       {{{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}},
+        {{"metric", "max_up_tip_pct_R"}, {"aggregate", "max"}}}},
+      {"driver",
+       {{"algorithm", "pagmo_nsga2"},
+        {"population", 8},
+        {"generations", 2},
+        {"levels", nullptr},
+        {"max_evaluations", nullptr}}}};
+  const fs::path out = dir_ / "out";
+  const auto r = run_cli({"study", study(edits).string(), "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("pareto.csv"), std::string::npos) << r.out;
+  const json p = read_json(out / "pareto.json");
+  EXPECT_EQ(p["kind"], "pareto_front");
+  EXPECT_EQ(p["objectives"], json({"max of max_down_tip_pct_R", "max of max_up_tip_pct_R"}));
+  const json& front = p["front"];
+  ASSERT_GE(front.size(), 1u);
+  // Mutually non-dominated, sorted by the first objective, labelled P1, P2, …
+  for (std::size_t a = 0; a < front.size(); ++a) {
+    EXPECT_EQ(front[a]["label"].get<std::string>(), std::string("P").append(std::to_string(a + 1)));
+    const std::vector<double> fa = front[a]["objectives"];
+    if (a > 0) {
+      EXPECT_LE(front[a - 1]["objectives"][0].get<double>(), fa[0]);
+    }
+    for (std::size_t b = 0; b < front.size(); ++b) {
+      const std::vector<double> fb = front[b]["objectives"];
+      EXPECT_FALSE(fb[0] <= fa[0] && fb[1] <= fa[1] && fb != fa) << a << " dominated by " << b;
+    }
+  }
+  // The optimum is the knee, and pareto.csv says so.
+  const json o = read_json(out / "optimum.json");
+  EXPECT_EQ(o["pareto"], "pareto.json");
+  EXPECT_EQ(o["best"]["design_point"], p["knee"]["design_point"]);
+  const std::string csv = read_text(out / "pareto.csv");
+  EXPECT_EQ(csv.rfind("label,role,design_point,feasible,on_front,collective,"
+                      "max of max_down_tip_pct_R,max of max_up_tip_pct_R\n",
+                      0),
+            0u)
+      << csv;
+  const std::string knee_label = p["knee"]["label"];
+  EXPECT_NE(csv.find(std::string("\n").append(knee_label).append(",knee")), std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("\nbaseline,baseline,0,"), std::string::npos) << csv;
+  EXPECT_NE(read_text(out / "pareto.gp").find("set title 'tiny <study> & \"quotes\"'"),
+            std::string::npos);
+  EXPECT_NE(read_text(out / "summary.txt").find("Pareto front (pagmo_nsga2)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace bladesail::cli
