@@ -32,7 +32,8 @@ struct EvolutionStop {
 struct Context {
   std::vector<double> lower, upper;
   std::size_t objectives = 2;
-  std::function<Batch(const Batch&)> evaluate;  ///< z → penalized objectives; may throw EvolutionStop.
+  std::function<Batch(const Batch&)>
+      evaluate;  ///< z → penalized objectives; may throw EvolutionStop.
 };
 
 /// The pagmo user-defined problem: a view of the context (pagmo copies it).
@@ -96,7 +97,8 @@ DriverResult run_nsga2(StudyRun& run, const DriverProblem& control,
     s.driver_evaluations += static_cast<long>(xs.size());
     Batch out;
     for (std::size_t i : run.evaluate(xs)) {
-      if (!s.values[i].ok) throw EvolutionStop{DriverTermination::kEvaluationFailed, s.values[i].failure};
+      if (!s.values[i].ok)
+        throw EvolutionStop{DriverTermination::kEvaluationFailed, s.values[i].failure};
       out.push_back(ranked_objectives(s, i));
     }
     return out;
@@ -116,19 +118,17 @@ DriverResult run_nsga2(StudyRun& run, const DriverProblem& control,
     pop.emplace(prob, 0u, seed32(study.driver.seed, 1));
     for (std::size_t k = 0; k < size; ++k) pop->push_back(initial[k], f[k]);
     const double n = static_cast<double>(shape.lower.size());
-    pagmo::nsga2 algorithm(1u, o.at("crossover_probability").get<double>(),
-                           o.at("crossover_distribution_index").get<double>(),
-                           o.contains("mutation_probability")
-                               ? o["mutation_probability"].get<double>()
-                               : 1.0 / n,
-                           o.at("mutation_distribution_index").get<double>(),
-                           seed32(study.driver.seed, 2));
+    pagmo::nsga2 algorithm(
+        1u, o.at("crossover_probability").get<double>(),
+        o.at("crossover_distribution_index").get<double>(),
+        o.contains("mutation_probability") ? o["mutation_probability"].get<double>() : 1.0 / n,
+        o.at("mutation_distribution_index").get<double>(), seed32(study.driver.seed, 2));
     algorithm.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
     const long total = o.at("generations").get<long>();
     for (generations = 0; generations < total; ++generations) {
       if (control.should_stop && control.should_stop()) {
-        throw EvolutionStop{control.stop_reason(), "stopped after generation " +
-                                                       std::to_string(generations)};
+        throw EvolutionStop{control.stop_reason(),
+                            "stopped after generation " + std::to_string(generations)};
       }
       pop = algorithm.evolve(*pop);
     }

@@ -85,7 +85,8 @@ json row_json(const Study& study, const StudySummary& s, const Row& row) {
   }
   j["objectives"] = p.objectives;
   const std::vector<std::string> names = constraint_names(study);
-  for (std::size_t c = 0; c < names.size(); ++c) j["constraints"][names[c]] = p.constraint_values[c];
+  for (std::size_t c = 0; c < names.size(); ++c)
+    j["constraints"][names[c]] = p.constraint_values[c];
   return j;
 }
 
@@ -182,9 +183,8 @@ json pareto_json(const Study& study, const StudySummary& s) {
 
 void write_pareto_outputs(const Study& study, const StudySummary& s, const fs::path& dir) {
   write_csv(study, s, dir / "pareto.csv");
-  write_file_atomic(dir / "pareto.gp",
-                    pareto_gnuplot_script(study.name, objective_labels(study),
-                                          6 + study.variables.size()));
+  write_file_atomic(dir / "pareto.gp", pareto_gnuplot_script(study.name, objective_labels(study),
+                                                             6 + study.variables.size()));
   write_file_atomic(dir / "pareto.json", pareto_json(study, s).dump(1) + "\n");
 }
 
@@ -202,7 +202,8 @@ std::string pareto_report(const Study& study, const StudySummary& s) {
   }
   o << std::left << "  " << std::setw(10) << "design";
   for (const std::string& l : labels) o << std::setw(std::max<std::size_t>(14, l.size() + 2)) << l;
-  for (const DesignVariable& v : study.variables) o << std::setw(std::max<std::size_t>(12, v.name.size() + 2)) << v.name;
+  for (const DesignVariable& v : study.variables)
+    o << std::setw(std::max<std::size_t>(12, v.name.size() + 2)) << v.name;
   o << "role\n";
   for (const Row& row : rows(study, s)) {
     const PointEvaluation& p = s.history[row.index];
@@ -220,7 +221,8 @@ std::string pareto_report(const Study& study, const StudySummary& s) {
   o << "Knee: P" << *r.knee + 1 << " (distance " << number(r.knee_distance, 3)
     << " from the line between the extremes, objectives normalized by the front's range)\n"
     << "Hypervolume " << number(r.hypervolume, 6) << " to the reference (";
-  for (std::size_t j = 0; j < r.reference.size(); ++j) o << (j ? ", " : "") << number(r.reference[j]);
+  for (std::size_t j = 0; j < r.reference.size(); ++j)
+    o << (j ? ", " : "") << number(r.reference[j]);
   o << ") " << (r.reference_given ? "given in the study" : "by the default rule") << "\n";
   if (!r.subproblems.empty()) {
     o << "\nSubproblems (" << r.subproblems.size() << "):\n";
@@ -252,8 +254,8 @@ std::string pareto_gnuplot_script(const std::string& title,
     const std::size_t ca = first_objective_column + a, cb = first_objective_column + b;
     g << "set xlabel " << gnuplot_quote(objectives[a]) << " noenhanced\n"
       << "set ylabel " << gnuplot_quote(objectives[b]) << " noenhanced\n"
-      << "plot 'pareto.csv' skip 1 using (front(" << ca << ")):(front(" << cb
-      << ")) with " << (objectives.size() == 2 ? "linespoints" : "points")
+      << "plot 'pareto.csv' skip 1 using (front(" << ca << ")):(front(" << cb << ")) with "
+      << (objectives.size() == 2 ? "linespoints" : "points")
       << " pt 7 ps 0.8 lw 1.5 title 'front', \\\n";
     if (labels) {
       g << "     '' skip 1 using (front(" << ca << ")):(front(" << cb

@@ -26,7 +26,7 @@ struct ParetoSubproblem {
   /// weakly dominated; "level": minimize the first objective with every
   /// further objective j ≤ epsilon[j − 1].
   std::string role;
-  std::size_t objective = 0;       ///< The one minimized.
+  std::size_t objective = 0;          ///< The one minimized.
   std::optional<std::size_t> anchor;  ///< Anchor and tie-break: the anchor's objective.
   std::vector<double> epsilon;
   std::size_t chain = 0;  ///< Subproblems of a chain are warm-started one from the other.

@@ -151,7 +151,9 @@ class EpsilonConstraint {
     if (!r.subproblems.front().best) {
       return {DriverTermination::kSolverFailure,
               "the anchor of the first objective found no feasible design: no front",
-              std::nullopt, {}, 0};
+              std::nullopt,
+              {},
+              0};
     }
     for (std::size_t stage = 1; stage < m; ++stage) {
       run_chains(r, tie_breaks(r, stage));
@@ -332,9 +334,9 @@ class EpsilonConstraint {
 
   /// The first subproblem that ended the run early, as the run's result.
   std::optional<DriverResult> stopped(const ParetoResult& r) const {
-    for (DriverTermination t : {DriverTermination::kInterrupted,
-                                DriverTermination::kEvaluationFailed,
-                                DriverTermination::kMaxWallTime}) {
+    for (DriverTermination t :
+         {DriverTermination::kInterrupted, DriverTermination::kEvaluationFailed,
+          DriverTermination::kMaxWallTime}) {
       for (const ParetoSubproblem& p : r.subproblems) {
         if (p.termination == t) return DriverResult{t, p.message, std::nullopt, {}, 0};
       }
@@ -396,6 +398,19 @@ DriverResult solve_pareto(StudyRun& run, const DriverProblem& control) {
   }
   s.pareto = std::move(r);
   finish_front(study, s, *s.pareto);
+  if (s.pareto->front.empty()) {
+    // No front, no optimum: not even a feasible baseline stands in for one.
+    s.best.reset();
+    if (result.termination == DriverTermination::kCompleted ||
+        result.termination == DriverTermination::kConverged) {
+      result = {DriverTermination::kSolverFailure,
+                "no feasible design among the " + std::to_string(s.pareto->candidates.size()) +
+                    " candidates: no front",
+                std::nullopt,
+                {},
+                0};
+    }
+  }
   return result;
 }
 

@@ -515,8 +515,8 @@ void check_design_vector(const Study& s, const std::vector<double>& x) {
     if (!(std::isfinite(x[i]) && x[i] >= v.lower && x[i] <= v.upper)) {
       throw InputError(
           s.file.string(), "/design_variables/" + std::to_string(i),
-          "design variable \"" + v.name + "\": expected a value in [" + shortest_number(v.lower) + ", " +
-              shortest_number(v.upper) + "], got " +
+          "design variable \"" + v.name + "\": expected a value in [" + shortest_number(v.lower) +
+              ", " + shortest_number(v.upper) + "], got " +
               (std::isfinite(x[i]) ? shortest_number(x[i]) : std::string("a non-finite value")));
     }
   }

@@ -125,7 +125,7 @@ struct Study {
   std::vector<DesignVariable> variables;
   std::vector<LinearConstraint> constraints;
   std::vector<StudyCase> cases;  ///< expand_cases(*this), checked at load.
-  MetricAggregate objective;  ///< A Pareto study's first objective.
+  MetricAggregate objective;     ///< A Pareto study's first objective.
   /// A Pareto study's further objectives (one or two); empty for one objective.
   std::vector<Objective> secondary_objectives;
   /// The hypervolume's reference point, when the study gives it.

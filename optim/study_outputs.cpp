@@ -94,7 +94,7 @@ json optimum_json(const Study& study, const StudySummary& s) {
   if (!s.best) {
     // No usable design: the reason, and no numbers.
     j["best"] = nullptr;
-    j["reason"] = s.history.empty() ? s.message : s.history.front().failure;
+    j["reason"] = s.history.empty() || s.history.front().ok ? s.message : s.history.front().failure;
     return j;
   }
   const PointEvaluation& best = s.history[*s.best];
@@ -141,7 +141,8 @@ void write_history(const Study& study, const StudySummary& s, const fs::path& fi
     const std::string status =
         p.ok ? "ok" : (p.interrupted ? "interrupted" : (p.invalid_design ? "invalid" : "failed"));
     out << i << "," << status << "," << (v.feasible() ? 1 : 0) << ","
-        << (p.ok ? shortest_number(p.objective) : "") << "," << (best ? shortest_number(*best) : "");
+        << (p.ok ? shortest_number(p.objective) : "") << ","
+        << (best ? shortest_number(*best) : "");
     for (double x : p.x) out << "," << shortest_number(x);
     for (std::size_t j = 0; j < study.metric_constraints.size(); ++j) {
       out << "," << (p.ok ? shortest_number(p.constraint_values[j]) : "");
@@ -164,8 +165,9 @@ void write_cases(const Study& study, const StudySummary& s, const fs::path& file
   };
   for (std::size_t k = 0; k < study.cases.size(); ++k) {
     out << csv_field(study.cases[k].id) << "," << csv_field(study.cases[k].name) << ","
-        << shortest_number(study.cases[k].weight) << "," << (s.history.empty() ? "" : value(s.baseline(), k))
-        << "," << (best ? value(*best, k) : "") << "\n";
+        << shortest_number(study.cases[k].weight) << ","
+        << (s.history.empty() ? "" : value(s.baseline(), k)) << "," << (best ? value(*best, k) : "")
+        << "\n";
   }
   f.commit();
 }

@@ -7,7 +7,6 @@
 
 namespace bladesail::optim {
 
-
 namespace {
 
 bool epigraph(const MetricAggregate& a) { return a.aggregate == Aggregate::kEpigraph; }
@@ -15,7 +14,8 @@ bool epigraph(const MetricAggregate& a) { return a.aggregate == Aggregate::kEpig
 }  // namespace
 
 bool per_case_terms(const MetricAggregate& objective, const std::string& algorithm) {
-  return epigraph(objective) || (objective.aggregate == Aggregate::kMax && algorithm == "nlopt_cobyla");
+  return epigraph(objective) ||
+         (objective.aggregate == Aggregate::kMax && algorithm == "nlopt_cobyla");
 }
 
 bool per_case_terms(const Study& study) {

@@ -237,23 +237,22 @@ Node aggregate_schema(const std::string& doc, const std::vector<Field>& more,
                    .below(1.0)
                    .dimensionless();
   std::vector<std::pair<std::string, Node>> alternatives{
-          {"max", object("The worst case: max over the cases.", with({}))},
-          {"mean", object("The weighted mean over the cases.", with({}))},
-          {"ks", object("Kreisselmeier–Steinhauser smooth max: g_max + ln(Σ exp(ρ (g_i − "
-                        "g_max))) / ρ.",
-                        with({required("rho", rho)}))},
-          {"cvar",
-           object("Conditional value at risk at level α.",
-                  with({required("alpha", alpha),
-                        optional("over",
-                                 choice("\"cases\": over all cases; \"seeds\": over the seeds "
-                                        "of each group of cases that differ only in seed, "
-                                        "then the worst group.",
-                                        {"cases", "seeds"}),
-                                 "cases")}))},
-          {"epigraph", object("Every case separately: minimize t subject to g_i ≤ t (objective, "
-                              "ipopt only), or g_i ≤ limit for each case (constraint).",
-                              with({}))},
+      {"max", object("The worst case: max over the cases.", with({}))},
+      {"mean", object("The weighted mean over the cases.", with({}))},
+      {"ks", object("Kreisselmeier–Steinhauser smooth max: g_max + ln(Σ exp(ρ (g_i − "
+                    "g_max))) / ρ.",
+                    with({required("rho", rho)}))},
+      {"cvar", object("Conditional value at risk at level α.",
+                      with({required("alpha", alpha),
+                            optional("over",
+                                     choice("\"cases\": over all cases; \"seeds\": over the seeds "
+                                            "of each group of cases that differ only in seed, "
+                                            "then the worst group.",
+                                            {"cases", "seeds"}),
+                                     "cases")}))},
+      {"epigraph", object("Every case separately: minimize t subject to g_i ≤ t (objective, "
+                          "ipopt only), or g_i ≤ limit for each case (constraint).",
+                          with({}))},
   };
   if (design_variable) {
     alternatives.emplace_back(
@@ -333,65 +332,65 @@ std::vector<Field> with_fields(std::vector<Field> base, std::vector<Field> more)
 std::vector<std::pair<std::string, Node>> optimizer_alternatives() {
   auto nlopt = [](const std::string& doc) { return object(doc, stop_fields(true)); };
   return {
-          {"nlopt_cobyla", nlopt("NLopt COBYLA: local, derivative-free, with constraints; a "
-                                 "worst case (max) is solved in its epigraph form.")},
-          {"nlopt_bobyqa", nlopt("NLopt BOBYQA: local, derivative-free, bounds only.")},
-          {"nlopt_sbplx", nlopt("NLopt Sbplx (Subplex): local, derivative-free, bounds only.")},
-          {"nlopt_direct_l", nlopt("NLopt DIRECT-L: global, deterministic, bounds only; ends on "
-                                   "xtol_rel or the budget (ftol_rel is not used: it would "
-                                   "end the global search in the first basin refined).")},
-          {"nlopt_crs2_lm", nlopt("NLopt CRS2 with local mutation: global, seeded.")},
-          {"nlopt_isres", nlopt("NLopt ISRES: global, seeded, with constraints.")},
-          {"nlopt_mlsl",
-           object("NLopt MLSL: global multistart (low-discrepancy) of a local optimizer.",
-                  with_fields(stop_fields(true),
-                              {optional("local_algorithm",
-                                        choice("The local optimizer.",
-                                               {"nlopt_cobyla", "nlopt_bobyqa", "nlopt_sbplx"}),
-                                        "nlopt_bobyqa")}))},
-          {"ipopt",
-           object("Ipopt on the epigraph form, with finite-difference gradients.",
-                  with_fields(
-                      stop_fields(false),
-                      {optional("tol",
-                                number("Ipopt's convergence tolerance.").positive().dimensionless(),
-                                1e-4),
-                       optional("fd_step_over_scale",
-                                number("Finite-difference step as a fraction of each "
-                                       "variable's scale.")
-                                    .above(0.0)
-                                    .at_most(0.5)
-                                    .dimensionless(),
-                                0.01)}))},
+      {"nlopt_cobyla", nlopt("NLopt COBYLA: local, derivative-free, with constraints; a "
+                             "worst case (max) is solved in its epigraph form.")},
+      {"nlopt_bobyqa", nlopt("NLopt BOBYQA: local, derivative-free, bounds only.")},
+      {"nlopt_sbplx", nlopt("NLopt Sbplx (Subplex): local, derivative-free, bounds only.")},
+      {"nlopt_direct_l", nlopt("NLopt DIRECT-L: global, deterministic, bounds only; ends on "
+                               "xtol_rel or the budget (ftol_rel is not used: it would "
+                               "end the global search in the first basin refined).")},
+      {"nlopt_crs2_lm", nlopt("NLopt CRS2 with local mutation: global, seeded.")},
+      {"nlopt_isres", nlopt("NLopt ISRES: global, seeded, with constraints.")},
+      {"nlopt_mlsl",
+       object("NLopt MLSL: global multistart (low-discrepancy) of a local optimizer.",
+              with_fields(stop_fields(true),
+                          {optional("local_algorithm",
+                                    choice("The local optimizer.",
+                                           {"nlopt_cobyla", "nlopt_bobyqa", "nlopt_sbplx"}),
+                                    "nlopt_bobyqa")}))},
+      {"ipopt",
+       object(
+           "Ipopt on the epigraph form, with finite-difference gradients.",
+           with_fields(
+               stop_fields(false),
+               {optional("tol", number("Ipopt's convergence tolerance.").positive().dimensionless(),
+                         1e-4),
+                optional("fd_step_over_scale",
+                         number("Finite-difference step as a fraction of each "
+                                "variable's scale.")
+                             .above(0.0)
+                             .at_most(0.5)
+                             .dimensionless(),
+                         0.01)}))},
   };
 }
 
 std::vector<std::pair<std::string, Node>> doe_alternatives() {
   return {
-          {"doe_full_factorial",
-           object("Full factorial design: `levels` evenly spaced values of each variable "
-                  "(bounds included), levels^n design points.",
-                  with_fields(
-                      stop_fields(false),
-                      {optional("levels",
-                                integer("Values per variable.").in_range(2, 1000).dimensionless(),
-                                3)}))},
-          {"doe_lhs",
-           object("Latin hypercube sample of `samples` design points (seeded).",
-                  with_fields(
-                      stop_fields(false),
-                      {required("samples",
-                                integer("Design points.").in_range(1, 1000000).dimensionless())}))},
-          {"doe_oat",
-           object("One at a time around the baseline: each variable moved by ± step in turn "
-                  "(clipped to its bounds), 1 + 2n design points.",
-                  with_fields(stop_fields(false),
-                              {optional("step_over_scale",
-                                        number("Step as a fraction of each variable's scale.")
-                                            .above(0.0)
-                                            .at_most(1.0)
-                                            .dimensionless(),
-                                        0.1)}))},
+      {"doe_full_factorial",
+       object(
+           "Full factorial design: `levels` evenly spaced values of each variable "
+           "(bounds included), levels^n design points.",
+           with_fields(
+               stop_fields(false),
+               {optional("levels",
+                         integer("Values per variable.").in_range(2, 1000).dimensionless(), 3)}))},
+      {"doe_lhs",
+       object("Latin hypercube sample of `samples` design points (seeded).",
+              with_fields(
+                  stop_fields(false),
+                  {required("samples",
+                            integer("Design points.").in_range(1, 1000000).dimensionless())}))},
+      {"doe_oat",
+       object("One at a time around the baseline: each variable moved by ± step in turn "
+              "(clipped to its bounds), 1 + 2n design points.",
+              with_fields(stop_fields(false),
+                          {optional("step_over_scale",
+                                    number("Step as a fraction of each variable's scale.")
+                                        .above(0.0)
+                                        .at_most(1.0)
+                                        .dimensionless(),
+                                    0.1)}))},
   };
 }
 
@@ -423,9 +422,10 @@ std::vector<std::pair<std::string, Node>> pareto_alternatives() {
                 24),
        optional("generations", integer("Generations evolved.").in_range(1, 100000).dimensionless(),
                 20),
-       optional("crossover_probability",
-                number("Simulated binary crossover probability.").in_range(0.0, 1.0).dimensionless(),
-                0.95),
+       optional(
+           "crossover_probability",
+           number("Simulated binary crossover probability.").in_range(0.0, 1.0).dimensionless(),
+           0.95),
        optional("crossover_distribution_index",
                 number("SBX distribution index η_c.").in_range(1.0, 100.0).dimensionless(), 10.0),
        optional_absent("mutation_probability",
@@ -649,15 +649,17 @@ void check_objectives(const json& v, const std::string& ptr, const Report& repor
   const bool one = v.contains("objective"), many = v.contains("objectives");
   const std::string algorithm = algorithm_of(v);
   if (one == many) {
-    report.add(ptr, "expected exactly one of \"objective\" (one objective) and \"objectives\" "
-                    "(two or three, for a Pareto front), got " +
-                        std::string(one ? "both" : "neither"));
+    report.add(ptr,
+               "expected exactly one of \"objective\" (one objective) and \"objectives\" "
+               "(two or three, for a Pareto front), got " +
+                   std::string(one ? "both" : "neither"));
     return;
   }
   if (one && pareto_algorithm(algorithm)) {
     report.add(ptr + "/driver/algorithm",
-               "\"" + algorithm + "\" computes a Pareto front and needs \"objectives\" (two or "
-               "three) instead of \"objective\"");
+               "\"" + algorithm +
+                   "\" computes a Pareto front and needs \"objectives\" (two or "
+                   "three) instead of \"objective\"");
   }
   if (!many) return;
   if (!pareto_algorithm(algorithm)) {

@@ -193,17 +193,16 @@ TEST_F(StudyCommandTest, AnInvalidDesignPointExitsTwoNamingTheVariable) {
 }
 
 TEST_F(StudyCommandTest, AParetoStudyWritesItsFrontWithTheKneeAsTheOptimum) {
-  const json edits = {
-      {"objective", nullptr},
-      {"objectives",
-       {{{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}},
-        {{"metric", "max_up_tip_pct_R"}, {"aggregate", "max"}}}},
-      {"driver",
-       {{"algorithm", "pagmo_nsga2"},
-        {"population", 8},
-        {"generations", 2},
-        {"levels", nullptr},
-        {"max_evaluations", nullptr}}}};
+  const json edits = {{"objective", nullptr},
+                      {"objectives",
+                       {{{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}},
+                        {{"metric", "max_up_tip_pct_R"}, {"aggregate", "max"}}}},
+                      {"driver",
+                       {{"algorithm", "pagmo_nsga2"},
+                        {"population", 8},
+                        {"generations", 2},
+                        {"levels", nullptr},
+                        {"max_evaluations", nullptr}}}};
   const fs::path out = dir_ / "out";
   const auto r = run_cli({"study", study(edits).string(), "--out", out.string()});
   ASSERT_EQ(r.code, 0) << r.err;

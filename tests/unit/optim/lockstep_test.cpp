@@ -56,9 +56,9 @@ TEST(Lockstep, ATaskErrorEndsThatTaskOnlyAndIsRethrownAtTheEnd) {
     request({{7.0}});
     throw std::invalid_argument("task failed");
   };
-  EXPECT_THROW(run_lockstep({failing, task(2, 2, 1)},
-                            [&](const LockstepBatch& b) { calls.push_back(b); }),
-               std::invalid_argument);
+  EXPECT_THROW(
+      run_lockstep({failing, task(2, 2, 1)}, [&](const LockstepBatch& b) { calls.push_back(b); }),
+      std::invalid_argument);
   ASSERT_EQ(calls.size(), 2u);
   EXPECT_EQ(calls[0], (LockstepBatch{{7.0}, {200}}));
   EXPECT_EQ(calls[1], (LockstepBatch{{201}}));

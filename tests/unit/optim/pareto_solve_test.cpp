@@ -190,7 +190,8 @@ TEST_F(ParetoSolveTest, Nsga2IsReproducibleForItsSeedAndKeepsInfeasibleDesignsOf
   o.runner = testing::analytic_runner(bowl_1, bowl_3);
   json doc = pareto_study(nsga2(16, 10), {kDown, kUp});
   // f1 ≤ 2 cuts the front's segment at u = v = 2: designs beyond are infeasible.
-  doc["constraints_on_metrics"] = {{{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}, {"at_most", 2.0}}};
+  doc["constraints_on_metrics"] = {
+      {{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}, {"at_most", 2.0}}};
   const Study study = load(doc);
   const StudySummary a = solve(study, o), b = solve(study, o);
   ASSERT_TRUE(a.success()) << a.message;
@@ -201,15 +202,34 @@ TEST_F(ParetoSolveTest, Nsga2IsReproducibleForItsSeedAndKeepsInfeasibleDesignsOf
   }
 }
 
+TEST_F(ParetoSolveTest, NoFeasibleDesignIsAFailureWithNoFrontAndNoOptimum) {
+  StudyOptions o;
+  o.runner = testing::analytic_runner(bowl_1, bowl_3);
+  for (const json& driver : {epsilon(2), nsga2(8, 2)}) {
+    json doc = pareto_study(driver, {kDown, kUp});
+    // f1 ≥ 0 everywhere: f1 ≤ −1 cannot be met, not even by the baseline.
+    doc["constraints_on_metrics"] = {
+        {{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}, {"at_most", -1.0}}};
+    const StudySummary s = solve(load(doc), o);
+    EXPECT_FALSE(s.success()) << driver["algorithm"];
+    EXPECT_EQ(s.termination, DriverTermination::kSolverFailure) << driver["algorithm"];
+    EXPECT_FALSE(s.best) << driver["algorithm"];
+    ASSERT_TRUE(s.pareto);
+    EXPECT_TRUE(s.pareto->front.empty());
+    EXPECT_FALSE(s.pareto->knee);
+  }
+}
+
 TEST_F(ParetoSolveTest, ADesignVariableObjectiveTradesAgainstAMetric) {
   // f1 = (4 − u)² + (v − 1)², f2 = u: the front is f1 = (4 − f2)² at v = 1.
   StudyOptions o;
   o.runner = testing::analytic_runner([](const AnalyticPoint& p) -> std::optional<double> {
     return (4 - p.u) * (4 - p.u) + (p.v - 1) * (p.v - 1);
   });
-  const StudySummary s = solve(
-      load(pareto_study(epsilon(7), {kDown, {{"aggregate", "design_variable"}, {"variable", "u"}}})),
-      o);
+  const StudySummary s =
+      solve(load(pareto_study(epsilon(7),
+                              {kDown, {{"aggregate", "design_variable"}, {"variable", "u"}}})),
+            o);
   ASSERT_TRUE(s.success()) << s.message;
   // The anchor of f1 (u = 4), levels u ≤ 0.5 k for k = 1 … 7, and the lower bound u = 0 is
   // not an anchor (a variable objective has none): 8 designs.
@@ -263,8 +283,8 @@ TEST_F(ParetoSolveTest, SchemaRefusesInconsistentObjectives) {
   both["objective"] = kDown;
   EXPECT_NE(error_of(both).find("exactly one of"), std::string::npos) << error_of(both);
 
-  json single_driver = pareto_study({{"algorithm", "nlopt_cobyla"}, {"max_evaluations", 10}},
-                                    {kDown, kUp});
+  json single_driver =
+      pareto_study({{"algorithm", "nlopt_cobyla"}, {"max_evaluations", 10}}, {kDown, kUp});
   EXPECT_NE(error_of(single_driver).find("/objectives"), std::string::npos)
       << error_of(single_driver);
 
