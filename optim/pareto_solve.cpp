@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -161,7 +162,7 @@ class EpsilonConstraint {
     }
     run_chains(r, level_chains(r));
     if (const auto stop = stopped(r)) return *stop;
-    return {DriverTermination::kCompleted, "every subproblem solved", std::nullopt, {}, 0};
+    return {DriverTermination::kCompleted, ran_message(r), std::nullopt, {}, 0};
   }
 
   void add(ParetoResult& r, const char* role, std::size_t objective, std::vector<double> epsilon,
@@ -330,6 +331,20 @@ class EpsilonConstraint {
     if (d.best_z && d.best.feasible()) {
       sp.best = run_.evaluate({design_of(study_, *d.best_z)}).front();
     }
+  }
+
+  /// "9 subproblems: 7 converged, 2 at max_evaluations": a front whose
+  /// subproblems spent their budgets is approximate, and the summary says so.
+  static std::string ran_message(const ParetoResult& r) {
+    std::map<std::string, int> count;
+    for (const ParetoSubproblem& p : r.subproblems) ++count[termination_name(p.termination)];
+    std::string m = std::to_string(r.subproblems.size()) + " subproblems:";
+    const char* sep = " ";
+    for (const auto& [name, n] : count) {
+      m += sep + std::to_string(n) + " " + name;
+      sep = ", ";
+    }
+    return m;
   }
 
   /// The first subproblem that ended the run early, as the run's result.
