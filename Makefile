@@ -65,8 +65,11 @@ demo: build
 	$(BIN) run studies/examples/h46_engage_torque.json --out $(RESULTS)/h46_engage_torque --threads $(JOBS)
 	$(BIN) shol studies/examples/shol_h46_benchmark.json --out $(RESULTS)/shol_h46_frigate --threads $(JOBS)
 	$(BIN) study studies/examples/study_spoiler.json --out $(RESULTS)/study_spoiler --threads $(JOBS)
+	$(BIN) study studies/examples/pareto_spoiler_torque.json --out $(RESULTS)/pareto_spoiler_torque \
+	  --threads $(JOBS)
 	@echo "Results are in $(RESULTS)/ (SHOL plot: $(RESULTS)/shol_h46_frigate/shol.svg; design study:"
-	@echo "  $(RESULTS)/study_spoiler/summary.txt, optimum.json, cases.svg: baseline vs optimum per case)"
+	@echo "  $(RESULTS)/study_spoiler/summary.txt, optimum.json, cases.svg: baseline vs optimum per case;"
+	@echo "  Pareto front: $(RESULTS)/pareto_spoiler_torque/pareto.svg, pareto.csv, summary.txt)"
 
 # The unit, verification and cli tests (not the bundled examples) once more under AddressSanitizer and
 # UndefinedBehaviorSanitizer (optimized, with frame pointers, to keep it quick).
