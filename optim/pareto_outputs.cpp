@@ -272,13 +272,26 @@ std::string pareto_gnuplot_script(const std::string& title,
       << "set title " << gnuplot_quote(title) << " noenhanced\n";
     pair(0, 1, true);
   } else {
-    // Three objectives: every pair side by side.
-    g << "set terminal svg size 1500,540 dynamic enhanced font 'Helvetica,11'\n"
+    // Three objectives: the scatter-plot matrix, row r and column c showing
+    // objective r against objective c, each objective's name on the diagonal.
+    g << "set terminal svg size 1200,1200 dynamic enhanced font 'Helvetica,10'\n"
       << "set output 'pareto.svg'\n"
-      << "set multiplot layout 1,3 title " << gnuplot_quote(title) << " noenhanced\n";
-    pair(0, 1, false);
-    pair(0, 2, false);
-    pair(1, 2, false);
+      << "set key off\n"
+      << "set multiplot layout 3,3 title "
+      << gnuplot_quote(title + " (circle: knee, square: baseline)") << " noenhanced\n";
+    for (std::size_t r = 0; r < 3; ++r) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        if (r != c) {
+          pair(c, r, false);
+          continue;
+        }
+        g << "unset xlabel\nunset ylabel\nunset border\nunset tics\nunset grid\n"
+          << "set label 1 " << gnuplot_quote(objectives[r])
+          << " at graph 0.5, graph 0.5 center noenhanced font ',12'\n"
+          << "plot [0:1][0:1] NaN notitle\n"
+          << "unset label 1\nset border\nset tics\nset grid\n";
+      }
+    }
     g << "unset multiplot\n";
   }
   return g.str();

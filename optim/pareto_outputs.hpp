@@ -10,8 +10,8 @@
 //                subproblems with how each ended;
 //   pareto.gp    the gnuplot script drawing pareto.svg from pareto.csv: the
 //                front with its designs labelled, the knee and the baseline
-//                marked (two objectives); every pair of objectives side by
-//                side (three objectives).
+//                marked (two objectives); a scatter-plot matrix of every pair
+//                of objectives (three).
 // Text from the study file reaches the CSV through csv_field() and the script
 // through gnuplot_quote(). Every file is replaced atomically.
 #pragma once

@@ -7,6 +7,7 @@
 // of the solver, the drivers or the compiler's floating point can move it —
 // and an optimum better than the baseline design by the margin it showed.
 #include <filesystem>
+#include <ostream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -53,6 +54,8 @@ struct ParetoExample {
   double baseline_first;
   std::vector<double> knee;
 };
+
+void PrintTo(const ParetoExample& e, std::ostream* os) { *os << e.file; }
 
 class ParetoExampleStudy : public ::testing::TestWithParam<ParetoExample> {};
 

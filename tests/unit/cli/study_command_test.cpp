@@ -243,5 +243,37 @@ TEST_F(StudyCommandTest, AParetoStudyWritesItsFrontWithTheKneeAsTheOptimum) {
   EXPECT_NE(read_text(out / "summary.txt").find("Pareto front (pagmo_nsga2)"), std::string::npos);
 }
 
+TEST_F(StudyCommandTest, AThreeObjectiveFrontIsDrawnAsAScatterPlotMatrix) {
+  const json edits = {
+      {"objective", nullptr},
+      {"objectives",
+       {{{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}},
+        {{"metric", "max_up_tip_pct_R"}, {"aggregate", "max"}},
+        {{"aggregate", "design_variable"}, {"variable", "collective"}}}},
+      {"driver",
+       {{"algorithm", "pagmo_nsga2"},
+        {"population", 8},
+        {"generations", 1},
+        {"levels", nullptr},
+        {"max_evaluations", nullptr}}}};
+  const fs::path out = dir_ / "out";
+  const auto r = run_cli({"study", study(edits).string(), "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string script = read_text(out / "pareto.gp");
+  EXPECT_NE(script.find("set multiplot layout 3,3"), std::string::npos) << script;
+  EXPECT_NE(script.find("'value of collective'"), std::string::npos) << script;
+  // gnuplot ran the script without complaint (a failed plot leaves a log and "(not drawn)").
+  EXPECT_EQ(r.out.find("(not drawn)"), std::string::npos) << r.out << r.err;
+  EXPECT_TRUE(fs::exists(out / "pareto.svg"));
+  // The tiny case's upward deflection is the same for every design: gnuplot may warn of an
+  // empty range (and widens it), nothing else.
+  if (fs::exists(out / "pareto_gnuplot.log")) {
+    std::istringstream log(read_text(out / "pareto_gnuplot.log"));
+    for (std::string line; std::getline(log, line);) {
+      EXPECT_TRUE(line.empty() || line.rfind("Warning: empty", 0) == 0) << line;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bladesail::cli
