@@ -16,13 +16,7 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-/// A design the Pareto files list: a front design (P1, P2, … by the first
-/// objective) or the baseline.
-struct Row {
-  std::string label, role;
-  std::size_t index = 0;  ///< Into StudySummary::history.
-  bool on_front = false;
-};
+using Row = ParetoDesign;
 
 /// The roles of front position k: "knee", "best <objective>" for each
 /// objective it is the front's lowest of (the first such design), joined by "; ".
@@ -49,7 +43,9 @@ std::string front_label(std::size_t k) {
   return label;
 }
 
-std::vector<Row> rows(const Study& study, const StudySummary& s) {
+}  // namespace
+
+std::vector<ParetoDesign> pareto_designs(const Study& study, const StudySummary& s) {
   const ParetoResult& r = *s.pareto;
   std::vector<Row> out;
   for (std::size_t k = 0; k < r.front.size(); ++k) {
@@ -59,6 +55,8 @@ std::vector<Row> rows(const Study& study, const StudySummary& s) {
   out.push_back({"baseline", "baseline", 0, base_on_front});
   return out;
 }
+
+namespace {
 
 std::vector<std::string> constraint_names(const Study& study) {
   std::vector<std::string> names;
@@ -115,7 +113,7 @@ void write_csv(const Study& study, const StudySummary& s, const fs::path& file) 
   for (const std::string& o : objective_labels(study)) out << "," << csv_field(o);
   for (const std::string& c : constraint_names(study)) out << "," << csv_field(c);
   out << "\n";
-  for (const Row& row : rows(study, s)) {
+  for (const Row& row : pareto_designs(study, s)) {
     const PointEvaluation& p = s.history[row.index];
     out << row.label << "," << csv_field(row.role) << "," << row.index << ","
         << (s.values[row.index].feasible() ? 1 : 0) << "," << (row.on_front ? 1 : 0);
@@ -152,7 +150,7 @@ json pareto_json(const Study& study, const StudySummary& s) {
          {"objectives", labels}};
   json designs = json::array();
   std::optional<json> baseline;
-  for (const Row& row : rows(study, s)) {
+  for (const Row& row : pareto_designs(study, s)) {
     if (row.label == "baseline") {
       baseline = row_json(study, s, row);
     } else {
@@ -205,7 +203,7 @@ std::string pareto_report(const Study& study, const StudySummary& s) {
   for (const DesignVariable& v : study.variables)
     o << std::setw(std::max<std::size_t>(12, v.name.size() + 2)) << v.name;
   o << "role\n";
-  for (const Row& row : rows(study, s)) {
+  for (const Row& row : pareto_designs(study, s)) {
     const PointEvaluation& p = s.history[row.index];
     o << "  " << std::setw(10) << row.label;
     for (std::size_t j = 0; j < labels.size(); ++j) {

@@ -18,6 +18,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,19 @@
 #include "optim/study.hpp"
 
 namespace bladesail::optim {
+
+/// A design the Pareto files list: a front design (labelled P1, P2, … by the
+/// first objective) or the baseline.
+struct ParetoDesign {
+  std::string label;      ///< "P1", …, or "baseline".
+  std::string role;       ///< "knee", "best <objective>" (joined by "; "), "baseline" or "".
+  std::size_t index = 0;  ///< Into StudySummary::history.
+  bool on_front = false;
+};
+
+/// The rows of pareto.csv, in its order: the front, then the baseline (the
+/// study must have a front: summary.pareto set).
+std::vector<ParetoDesign> pareto_designs(const Study& study, const StudySummary& summary);
 
 /// The pareto.json document (the study must have a front: summary.pareto set).
 nlohmann::json pareto_json(const Study& study, const StudySummary& summary);

@@ -12,6 +12,7 @@
 #include "core/quoting.hpp"
 #include "core/schema.hpp"
 #include "core/schema_lookup.hpp"
+#include "optim/pareto_shol.hpp"
 #include "optim/study_schema.hpp"
 #include "rotor/rotor.hpp"
 
@@ -85,7 +86,11 @@ json rebased_block(const Study& study, const std::string& pointer) {
 }  // namespace
 
 json with_absolute_paths(json doc, Document document, const fs::path& dir) {
-  for_each_path(doc, schema_of(document), [&](json& p) {
+  return with_absolute_paths(std::move(doc), schema_of(document), dir);
+}
+
+json with_absolute_paths(json doc, const schema::Node& node, const fs::path& dir) {
+  for_each_path(doc, node, [&](json& p) {
     const fs::path path = p.get<std::string>();
     if (path.is_relative()) p = absolute_normal(dir / path).string();
   });
@@ -587,6 +592,10 @@ Study load_study(const fs::path& file) {
   if (d.contains("pareto") && d["pareto"].contains("hypervolume_reference")) {
     s.hypervolume_reference = d["pareto"]["hypervolume_reference"].get<std::vector<double>>();
   }
+  if (d.contains("pareto") && d["pareto"].contains("shol")) {
+    s.pareto_shol = absolute_normal(absolute_normal(file).parent_path() /
+                                    d["pareto"]["shol"].get<std::string>());
+  }
   for (const auto& c : d["constraints_on_metrics"]) {
     MetricConstraint mc{read_aggregate(c), std::nullopt, std::nullopt};
     if (c.contains("at_most")) mc.at_most = c["at_most"].get<double>();
@@ -600,6 +609,7 @@ Study load_study(const fs::path& file) {
   s.cases = expand_cases(s);
   std::vector<InputIssue> issues;
   check_targets(s, issues);
+  if (issues.empty() && s.pareto_shol) check_pareto_shol(s, issues);
   if (!issues.empty()) throw InputError(std::move(issues));
   return s;
 }

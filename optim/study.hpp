@@ -29,6 +29,10 @@
 
 #include <nlohmann/json.hpp>
 
+namespace bladesail::schema {
+struct Node;
+}
+
 namespace bladesail::optim {
 
 enum class Document { kRotor, kCase };
@@ -130,6 +134,9 @@ struct Study {
   std::vector<Objective> secondary_objectives;
   /// The hypervolume's reference point, when the study gives it.
   std::optional<std::vector<double>> hypervolume_reference;
+  /// A Pareto study's SHOL file (absolute), when the study asks for the SHOL
+  /// envelopes of its designs (optim/pareto_shol.hpp).
+  std::optional<std::filesystem::path> pareto_shol;
   std::vector<MetricConstraint> metric_constraints;
   DriverOptions driver;
   FailurePolicy failure_policy;
@@ -172,6 +179,9 @@ DesignPoint patch(const Study& study, const std::vector<double>& x);
 /// relative path in it made absolute against `dir` (for the ready-to-run
 /// files a study writes beside its results).
 nlohmann::json with_absolute_paths(nlohmann::json doc, Document document,
+                                   const std::filesystem::path& dir);
+/// The same for a document described by `node` (e.g. a SHOL file).
+nlohmann::json with_absolute_paths(nlohmann::json doc, const schema::Node& node,
                                    const std::filesystem::path& dir);
 
 /// z_i = (x_i − lower_i) / scale_i: what a driver sees. Both throw

@@ -661,6 +661,11 @@ void check_objectives(const json& v, const std::string& ptr, const Report& repor
                    "\" computes a Pareto front and needs \"objectives\" (two or "
                    "three) instead of \"objective\"");
   }
+  if (one && v.contains("pareto") && v["pareto"].contains("shol")) {
+    report.add(ptr + "/pareto/shol",
+               "SHOL envelopes are drawn for the designs of a Pareto front: give \"objectives\" "
+               "(two or three) and a Pareto driver, or run `bladesail shol` on optimum_rotor.json");
+  }
   if (!many) return;
   if (!pareto_algorithm(algorithm)) {
     report.add(ptr + "/objectives",
@@ -718,7 +723,15 @@ Node pareto_schema() {
                              "The reference point of the hypervolume, one value per objective "
                              "(give the same one to compare two fronts by their hypervolume)."),
                        "per objective, the worst value over the front and the baseline plus "
-                       "10 % of the front's range")});
+                       "10 % of the front's range"),
+       optional_absent(
+           "shol",
+           path("A SHOL file (kind \"shol\"): after the study, the SHOL envelope of the "
+                "baseline, the knee and each objective's best design is computed with this "
+                "file's settings, the design's rotor and its case design variables set at the "
+                "same pointers, and overlaid in pareto_shol.svg.")
+               .refers_to("shol"),
+           "no SHOL envelopes")});
 }
 
 Node make_study_schema() {

@@ -823,21 +823,21 @@ void write_overlay_csv(const PlotOverlay& overlay, const std::filesystem::path& 
   csv.commit();
 }
 
-std::string shol_gnuplot_script(const std::string& title, double max_speed_kt,
-                                const std::vector<PlotOverlay>& overlays) {
-  // Every text from an input (the name, the overlay labels) goes through
-  // gnuplot_quote(); the data come from files in the output folder, so no
-  // input path appears in the script.
-  std::ostringstream s;
-  s << "# SHOL polar plot written by `bladesail shol`; edit and re-run in this folder:\n"
-       "#   gnuplot shol.gp\n"
-       "# shol_envelope.csv: the envelope as a closed polygon; shol_points.csv: every\n"
-       "# (direction, speed) point run (safe = 1/0, failed = 1 if a transient failed);\n"
-       "# shol_compare_K.csv: envelopes overlaid with --compare. Direction: where the wind\n"
-       "# comes from, clockwise from the bow (0 deg at the top); radius: WOD speed in knots.\n"
-       "set terminal svg size 720,720 dynamic noenhanced font 'Helvetica,12' "
+namespace {
+
+const char* const kOverlayColors[] = {"#1f77b4", "#ff7f0e", "#9467bd",
+                                      "#8c564b", "#e377c2", "#17becf"};
+
+/// The polar axes every SHOL plot shares, up to its `plot` command: SVG
+/// output `svg`, direction clockwise from the bow at the top, WOD speed
+/// radial to `max_speed_kt`, the title (data, through gnuplot_quote).
+void polar_preamble(std::ostream& s, const std::string& svg, const std::string& title,
+                    double max_speed_kt) {
+  s << "set terminal svg size 720,720 dynamic noenhanced font 'Helvetica,12' "
        "background '#ffffff'\n"
-       "set output 'shol.svg'\n"
+       "set output "
+    << gnuplot_quote(svg)
+    << "\n"
        "set datafile separator ','\n"
        "set polar\n"
        "set angles degrees\n"
@@ -858,8 +858,32 @@ std::string shol_gnuplot_script(const std::string& title, double max_speed_kt,
        "set title "
     << gnuplot_quote(title) << " . \"\\n\" . "
     << gnuplot_quote("wind from (deg clockwise from the bow, 0 = headwind); radius: WOD speed (kt)")
-    << "\n"
-       "plot 'shol_envelope.csv' using 1:2 with filledcurves closed lc rgb '#9fd89f' "
+    << "\n";
+}
+
+/// ", \\\n     'FILE' using 1:2 with lines ... title 'LABEL'": overlay `i`.
+void overlay_curve(std::ostream& s, std::size_t i, const std::string& file,
+                   const std::string& label) {
+  s << ", \\\n     " << gnuplot_quote(file) << " using 1:2 with lines lw 2 dt " << (i % 4 + 2)
+    << " lc rgb '" << kOverlayColors[i % 6] << "' title " << gnuplot_quote(label);
+}
+
+}  // namespace
+
+std::string shol_gnuplot_script(const std::string& title, double max_speed_kt,
+                                const std::vector<PlotOverlay>& overlays) {
+  // Every text from an input (the name, the overlay labels) goes through
+  // gnuplot_quote(); the data come from files in the output folder, so no
+  // input path appears in the script.
+  std::ostringstream s;
+  s << "# SHOL polar plot written by `bladesail shol`; edit and re-run in this folder:\n"
+       "#   gnuplot shol.gp\n"
+       "# shol_envelope.csv: the envelope as a closed polygon; shol_points.csv: every\n"
+       "# (direction, speed) point run (safe = 1/0, failed = 1 if a transient failed);\n"
+       "# shol_compare_K.csv: envelopes overlaid with --compare. Direction: where the wind\n"
+       "# comes from, clockwise from the bow (0 deg at the top); radius: WOD speed in knots.\n";
+  polar_preamble(s, "shol.svg", title, max_speed_kt);
+  s << "plot 'shol_envelope.csv' using 1:2 with filledcurves closed lc rgb '#9fd89f' "
        "fs transparent solid 0.5 title 'safe (this study)', \\\n"
        "     'shol_envelope.csv' using 1:2 with lines lw 2 lc rgb '#1b7a1b' notitle, \\\n"
        "     'shol_points.csv' using 1:($3 == 0 && $7 == 0 ? $2 : 1/0) with points pt 2 ps 0.9 "
@@ -868,11 +892,37 @@ std::string shol_gnuplot_script(const std::string& title, double max_speed_kt,
        "lc rgb '#000000' title 'transient failed (counted unsafe)', \\\n"
        "     'shol_points.csv' using 1:($3 == 1 ? $2 : 1/0) with points pt 7 ps 0.3 "
        "lc rgb '#1b7a1b' title 'safe case'";
-  const char* colors[] = {"#1f77b4", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   for (std::size_t i = 0; i < overlays.size(); ++i) {
-    s << ", \\\n     " << gnuplot_quote(overlay_file_name(i)) << " using 1:2 with lines lw 2 dt "
-      << (i % 4 + 2) << " lc rgb '" << colors[i % 6] << "' title "
-      << gnuplot_quote(overlays[i].label);
+    overlay_curve(s, i, overlay_file_name(i), overlays[i].label);
+  }
+  s << "\n";
+  return s.str();
+}
+
+std::string shol_overlay_gnuplot_script(const std::string& title, const std::string& script,
+                                        const std::string& svg, double max_speed_kt,
+                                        const std::vector<EnvelopeCurve>& curves) {
+  std::ostringstream s;
+  s << "# SHOL envelopes overlaid, written by `bladesail`; edit and re-run in this folder:\n"
+       "#   gnuplot "
+    << script
+    << "\n"
+       "# Each curve: an envelope (shol_envelope.csv of a sweep) as a closed polygon.\n"
+       "# Direction: where the wind comes from, clockwise from the bow (0 deg at the top);\n"
+       "# radius: WOD speed in knots.\n";
+  polar_preamble(s, svg, title, max_speed_kt);
+  if (curves.empty()) {
+    s << "plot 1/0 notitle\n";  // nothing to draw: empty axes, not a gnuplot error
+    return s.str();
+  }
+  // The first curve (the reference) shaded, the others as lines.
+  s << "plot " << gnuplot_quote(curves.front().file)
+    << " using 1:2 with filledcurves closed lc rgb '#bbbbbb' fs transparent solid 0.4 notitle, "
+       "\\\n     "
+    << gnuplot_quote(curves.front().file) << " using 1:2 with lines lw 2 lc rgb '#333333' title "
+    << gnuplot_quote(curves.front().label);
+  for (std::size_t i = 1; i < curves.size(); ++i) {
+    overlay_curve(s, i - 1, curves[i].file, curves[i].label);
   }
   s << "\n";
   return s.str();

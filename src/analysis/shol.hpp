@@ -296,4 +296,20 @@ void write_overlay_csv(const PlotOverlay& overlay, const std::filesystem::path& 
 std::string shol_gnuplot_script(const std::string& title, double max_speed_kt,
                                 const std::vector<PlotOverlay>& overlays);
 
+/// One envelope of an overlay plot: its label (data, quoted) and its CSV
+/// (direction_deg,limit_kt: a shol_envelope.csv), named relative to the
+/// folder the script runs in.
+struct EnvelopeCurve {
+  std::string label;
+  std::string file;
+};
+/// The gnuplot script (saved as `script`, run in its folder) that draws
+/// `svg` with every envelope of `curves` on the polar axes of
+/// shol_gnuplot_script(): the first (the reference) shaded, each further one
+/// as a line of its own colour and dash. Labels, title and file names go
+/// through gnuplot_quote.
+std::string shol_overlay_gnuplot_script(const std::string& title, const std::string& script,
+                                        const std::string& svg, double max_speed_kt,
+                                        const std::vector<EnvelopeCurve>& curves);
+
 }  // namespace bladesail::analysis

@@ -20,13 +20,11 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -35,6 +33,7 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "cli/long_run.hpp"
+#include "cli/shol_sweep.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/process.hpp"
@@ -46,48 +45,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The evaluator through the record: a transient recorded under the same key
-/// is reused, any other is computed and recorded as soon as it finishes.
-analysis::CaseEvaluator recorded_evaluator(const analysis::SholProblem& p,
-                                           optim::EvaluationRecorder& record) {
-  return [&p, &record](const analysis::SholCase& c) {
-    const std::string key = optim::evaluation_key(p.transient_inputs(c));
-    if (const std::optional<optim::RecordedEvaluation> e = record.lookup(key)) {
-      analysis::CaseMeasures m;
-      try {
-        m = analysis::measures_from_json(e->payload);
-      } catch (const ComputationError& error) {
-        throw OutputError(record.file().string() + ": the transient recorded under " + key +
-                          " cannot be read (" + error.what() +
-                          "); move the file away to start over");
-      }
-      m.reused = true;
-      return m;
-    }
-    const auto start = std::chrono::steady_clock::now();
-    analysis::CaseMeasures m = p.evaluate(c);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    record.record({key,
-                   m.ok ? optim::EvaluationStatus::kCompleted : optim::EvaluationStatus::kFailed,
-                   m.ok ? "" : m.failure, analysis::measures_json(m), seconds});
-    return m;
-  };
-}
-
 // ------------------------------------------------------------ outputs
-
-void write_results(const analysis::SholProblem& p, const analysis::SholResult& r,
-                   const fs::path& out, const std::string& resume) {
-  // shol.json last: it says whether the folder holds a complete sweep.
-  analysis::write_shol_csv(r, out / "shol.csv", resume);
-  analysis::write_shol_envelope_csv(r, out / "shol_envelope.csv", resume);
-  analysis::write_shol_points_csv(r, out / "shol_points.csv", resume);
-  nlohmann::json doc = analysis::shol_json(p, r);
-  doc["record"] = "shol.sqlite";
-  if (!r.complete) doc["resume_command"] = resume;
-  write_file_atomic(out / "shol.json", doc.dump(1) + "\n");
-}
 
 /// "shol_compare_K.csv" for a number K: an overlay written by an earlier run.
 bool is_overlay_file(const std::string& name) {
@@ -144,22 +102,6 @@ void print_summary(const analysis::SholProblem& p, const analysis::SholResult& r
      << (out / "shol.gp").string() << "\n";
 }
 
-/// Lists the failed transients on err (the first 20; all are in shol.json).
-void report_failures(const analysis::SholResult& r, std::ostream& err) {
-  const std::vector<analysis::SholFailure> failures = analysis::failures_of(r);
-  if (failures.empty()) return;
-  err << "bladesail shol: " << failures.size() << " transient(s) failed and were counted unsafe:\n";
-  constexpr std::size_t kShown = 20;
-  for (std::size_t i = 0; i < failures.size() && i < kShown; ++i) {
-    const analysis::SholFailure& f = failures[i];
-    err << "  " << f.direction_deg << " deg, " << f.speed_kt << " kt, initial azimuth "
-        << f.initial_azimuth_deg << " deg, seed " << f.seed << ": " << f.reason << "\n";
-  }
-  if (failures.size() > kShown) {
-    err << "  ... and " << failures.size() - kShown << " more (shol.json /failures)\n";
-  }
-}
-
 /// Runs the sweep through the record with SIGINT/SIGTERM handled; the signal
 /// that stopped it, or 0.
 struct Sweep {
@@ -180,15 +122,8 @@ Sweep run_sweep(analysis::SholProblem& p, optim::EvaluationRecorder& record, con
     if (++finished == interrupt_after) std::raise(SIGINT);
   };
   const InterruptHandlers handlers;
-  p.search.cancel = handlers.token();
   Sweep sweep;
-  sweep.result = analysis::run_shol(
-      p.search, p.criteria, recorded_evaluator(p, record),
-      [&p, &out, &resume](const analysis::SholResult& partial) {
-        write_results(p, partial, out, resume);
-      },
-      progress);
-  p.search.cancel = nullptr;
+  sweep.result = run_recorded_sweep(p, record, out, resume, handlers.token(), progress);
   if (sweep.result.interrupted) sweep.signal = handlers.signal();
   return sweep;
 }
@@ -249,10 +184,10 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
       const std::string resume = resume_command("shol", o->file, out.string());
       const Sweep sweep = run_sweep(p, record, out, resume, o->interrupt_after, io.err);
       const analysis::SholResult& r = sweep.result;
-      write_results(p, r, out, resume);
+      write_shol_results(p, r, out, resume);
       const bool drawn = plot(p, r, overlays, out, io.err);
       print_summary(p, r, out, drawn, o->json, io.out);
-      report_failures(r, io.err);
+      report_shol_failures(r, "bladesail shol: ", io.err);
       if (r.interrupted) {
         const int code = interrupted_exit_code(sweep.signal);
         io.err << "bladesail shol: exit " << code << ": interrupted by "

@@ -3,7 +3,10 @@
 // (optim/study_outputs.hpp) in DIR: optimum.json, optimum_rotor.json,
 // optimum_case.json, history.csv, cases.csv, summary.txt, the gnuplot
 // scripts and, where gnuplot is present, convergence.svg and cases.svg; a
-// Pareto study also pareto.csv, pareto.json, pareto.gp and pareto.svg.
+// Pareto study also pareto.csv, pareto.json, pareto.gp and pareto.svg, and,
+// when its file gives "pareto": {"shol": FILE}, the SHOL envelopes of its
+// baseline, knee and extreme designs (cli/pareto_shol.hpp: DIR/pareto_shol/,
+// pareto_shol.gp, pareto_shol.svg; exit 1 if one cannot be computed).
 //
 // Every case evaluation is recorded in DIR/study.sqlite as it finishes, and
 // DIR/study_definition.json holds the completed study it belongs to. Without
@@ -31,6 +34,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -38,6 +42,7 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "cli/long_run.hpp"
+#include "cli/pareto_shol.hpp"
 #include "core/content_hash.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
@@ -95,8 +100,8 @@ void check_definition(const optim::Study& study, const Options& o, std::ostream&
 
 /// The progress line on a terminal: design points, case evaluations, best, elapsed, ETA.
 std::function<void(const optim::StudyProgress&)> progress_line(std::ostream& err, bool tty,
-                                                               long interrupt_after) {
-  auto finished = std::make_shared<long>(0);
+                                                               long interrupt_after,
+                                                               std::shared_ptr<long> finished) {
   return [&err, tty, interrupt_after, finished](const optim::StudyProgress& p) {
     if (tty) {
       std::ostringstream line;
@@ -123,8 +128,35 @@ int exit_code(const optim::StudySummary& s) {
   return kExitFailed;
 }
 
+/// The SHOL envelopes of a Pareto study's designs, after a successful study
+/// with a front whose file asks for them (cli/pareto_shol.hpp); the same
+/// interrupt token and test-hook counter as the study (`finished` counts the
+/// study's case evaluations, then the SHOL transients).
+std::optional<ParetoSholOutcome> pareto_shol_phase(const optim::Study& study,
+                                                   const optim::StudySummary& s, const Options& o,
+                                                   const InterruptHandlers& h,
+                                                   const std::shared_ptr<long>& finished, bool tty,
+                                                   std::ostream& err) {
+  if (!study.pareto_shol || !s.success() || !s.pareto || s.pareto->front.empty()) return {};
+  ParetoSholOptions options;
+  options.threads = o.threads;
+  options.resume = resume_command("study", o.file, o.out);
+  options.cancel = h.token();
+  const long interrupt_after = o.interrupt_after;
+  options.progress = [&err, tty, interrupt_after, finished](const std::string& design, int done,
+                                                            int total, const std::string& pass) {
+    if (tty) {
+      err << "\rbladesail study: SHOL of " << design << ": " << pass << ": " << done << "/" << total
+          << " transients" << (done == total ? "\n" : "") << std::flush;
+    }
+    if (++*finished == interrupt_after) std::raise(SIGINT);
+  };
+  return run_pareto_shol(study, s, o.out, options, err);
+}
+
 void print_outcome(const optim::Study& study, const optim::StudySummary& s, const fs::path& out,
-                   bool drawn, std::ostream& os, std::ostream& err) {
+                   bool drawn, const std::optional<ParetoSholOutcome>& shol, std::ostream& os,
+                   std::ostream& err) {
   os << study.name << "\n  " << s.one_line(study) << "\n"
      << "  results: " << (out / "optimum.json").string() << ", " << (out / "summary.txt").string()
      << ", " << (out / "history.csv").string() << "\n";
@@ -135,6 +167,13 @@ void print_outcome(const optim::Study& study, const optim::StudySummary& s, cons
   os << "  plots: " << (out / "convergence.svg").string() << ", " << (out / "cases.svg").string()
      << (s.pareto ? ", " + (out / "pareto.svg").string() : "") << (drawn ? "" : " (not drawn)")
      << "\n";
+  if (shol) {
+    os << "  SHOL envelopes: " << shol->folders.size() << " designs in "
+       << (out / "pareto_shol").string() << (shol->interrupted ? " (incomplete)" : "") << "\n"
+       << "  SHOL plot: " << (out / "pareto_shol.svg").string()
+       << (shol->drawn ? "" : " (not drawn)") << " from " << (out / "pareto_shol.gp").string()
+       << "\n";
+  }
   if (s.success()) return;
   err << "bladesail study: exit " << exit_code(s) << ": " << optim::termination_name(s.termination)
       << (s.message.empty() ? "" : ": " + s.message);
@@ -147,19 +186,24 @@ int run_study(const Options& o, const Streams& io) {
   const fs::path out = o.out;
   const fs::path record = out / "study.sqlite";
   check_record(record, o.resume, "study", "study", io.err);
+  if (study.pareto_shol) check_pareto_shol_folder(out, o.resume);
   prepare_output_dir(out, "--out");
   check_definition(study, o, io.err);
-  remove_stale_files({out / "convergence.svg", out / "cases.svg", out / "convergence_gnuplot.log",
-                      out / "cases_gnuplot.log", out / "pareto.csv", out / "pareto.json",
-                      out / "pareto.gp", out / "pareto.svg", out / "pareto_gnuplot.log"});
+  std::vector<fs::path> stale{
+      out / "convergence.svg",   out / "cases.svg",  out / "convergence_gnuplot.log",
+      out / "cases_gnuplot.log", out / "pareto.csv", out / "pareto.json",
+      out / "pareto.gp",         out / "pareto.svg", out / "pareto_gnuplot.log"};
+  for (const fs::path& f : stale_pareto_shol_files(out)) stale.push_back(f);
+  remove_stale_files(stale);
   const InterruptHandlers handlers;
   optim::StudyOptions options;
   options.threads = o.threads;
   options.record = record;
   options.cancel = handlers.token();
   const bool tty = &io.err == &std::cerr && isatty(fileno(stderr)) && !o.json;
+  const auto finished = std::make_shared<long>(0);
   if (tty || o.interrupt_after > 0)
-    options.progress = progress_line(io.err, tty, o.interrupt_after);
+    options.progress = progress_line(io.err, tty, o.interrupt_after, finished);
   const optim::StudySummary s = optim::solve(study, options);
   if (tty) io.err << "\n";
   const bool interrupted = s.termination == optim::DriverTermination::kInterrupted;
@@ -170,10 +214,25 @@ int run_study(const Options& o, const Streams& io) {
                      draw_plot(out, "convergence.gp", "convergence.svg", "study", io.err) &&
                      draw_plot(out, "cases.gp", "cases.svg", "study", io.err) &&
                      (!s.pareto || draw_plot(out, "pareto.gp", "pareto.svg", "study", io.err));
+  const std::optional<ParetoSholOutcome> shol =
+      pareto_shol_phase(study, s, o, handlers, finished, tty, io.err);
   if (o.json) {
     io.out << optim::optimum_json(study, s).dump(2) << "\n";
   } else {
-    print_outcome(study, s, out, drawn, io.out, io.err);
+    print_outcome(study, s, out, drawn, shol, io.out, io.err);
+  }
+  if (shol && shol->interrupted) {
+    const int code = interrupted_exit_code(handlers.signal());
+    io.err << "bladesail study: exit " << code
+           << ": interrupted during the SHOL sweeps; the study's results are complete, every "
+              "finished SHOL transient is recorded in "
+           << (out / "pareto_shol").string() << ". Resume with:\n  " << resume << "\n";
+    return code;
+  }
+  if (shol && shol->failed && s.success()) {
+    io.err << "bladesail study: exit 1: the SHOL envelope of a design could not be computed "
+              "(see above); the study's results are complete\n";
+    return kExitFailed;
   }
   if (interrupted) {
     const int code = interrupted_exit_code(handlers.signal());
