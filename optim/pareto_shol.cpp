@@ -36,9 +36,9 @@ std::string front_design_label(const ParetoDesign& d) {
   return knee ? label : label + " (" + d.label + ")";
 }
 
+/// Whether `role` ("knee", "best ") begins one of the "; "-joined roles of `d`.
 bool has_role(const ParetoDesign& d, const std::string& role) {
-  return d.role == role || d.role.rfind(role, 0) == 0 ||
-         d.role.find("; " + role) != std::string::npos;
+  return d.role.rfind(role, 0) == 0 || d.role.find("; " + role) != std::string::npos;
 }
 
 std::string study_file(const Study& s) { return s.file.string(); }

@@ -23,7 +23,6 @@
 #include <string>
 #include <vector>
 
-#include "analysis/shol.hpp"
 #include "optim/solve.hpp"
 #include "optim/study.hpp"
 
