@@ -3,8 +3,9 @@
 // knee and the extremes, the overlay script naming each; the knee's envelope
 // is the one `bladesail shol` computes by hand on the knee's ready-to-run
 // rotor; a bad SHOL file or a case target the SHOL lacks is refused at load
-// (exit 2, /pareto/shol); an interruption during the sweeps exits 130 and a
-// resume reuses the recorded transients.
+// (exit 2, /pareto/shol); failed SHOL transients exit 1 under the SHOL's
+// "fail" policy; an interruption during the sweeps exits 130 and a resume
+// reuses the recorded transients.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -229,6 +230,32 @@ TEST_F(ParetoSholTest, OnlyAParetoStudyTakesASholFile) {
   const auto r = run_cli({"study", study(one).string(), "--out", (dir_ / "out").string()});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("/pareto/shol"), std::string::npos) << r.err;
+}
+
+TEST_F(ParetoSholTest, FailedSholTransientsExitOneUnderTheSholsFailPolicyZeroUnderReport) {
+  // A periodic start allowed half a revolution to settle cannot settle: every
+  // SHOL transient fails, while the study's own cases (a given start) run.
+  const fs::path s = study();
+  json shol = read_json(dir_ / "shol.json");
+  shol["initial"] = {{"type", "periodic"}, {"max_revolutions", 0.5}};
+  std::ofstream(dir_ / "shol.json") << shol.dump(1);
+  const fs::path out = dir_ / "out";
+  const auto failed = run_cli({"study", s.string(), "--out", out.string()});
+  EXPECT_EQ(failed.code, 1) << failed.err;
+  EXPECT_NE(failed.err.find("SHOL of baseline: "), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find("\"failure_policy\" is \"fail\""), std::string::npos) << failed.err;
+  EXPECT_TRUE(read_json(out / "optimum.json")["success"].get<bool>());  // the study itself
+  EXPECT_GT(
+      read_json(out / "pareto_shol" / "baseline" / "shol.json")["statistics"]["failed_transients"]
+          .get<int>(),
+      0);
+  EXPECT_TRUE(fs::exists(out / "pareto_shol.gp"));
+  shol["failure_policy"] = "report";
+  std::ofstream(dir_ / "shol.json") << shol.dump(1);
+  const auto reported = run_cli({"study", s.string(), "--out", (dir_ / "report").string()});
+  EXPECT_EQ(reported.code, 0) << reported.err;
+  EXPECT_NE(reported.err.find("transient(s) failed and were counted unsafe"), std::string::npos)
+      << reported.err;
 }
 
 TEST_F(ParetoSholTest, AnInterruptionDuringTheSweepsExits130AndAResumeReusesTheTransients) {
