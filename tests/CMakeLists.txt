@@ -67,7 +67,7 @@ endfunction()
 bladesail_cli_exit(cli.validate_invalid_exits_2 2 validate ${bad}/bad_unknown_key.json)
 bladesail_cli_exit(cli.run_rotor_file_as_case_exits_2 2 run ${bad}/bad_unknown_key.json --out
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad)
-bladesail_cli_exit(cli.planned_command_exits_1 1 regress whatever.json)
+bladesail_cli_exit(cli.planned_command_exits_1 1 report whatever.json)
 bladesail_cli_exit(cli.study_missing_file_exits_2 2 study whatever.json --out ${CMAKE_CURRENT_BINARY_DIR}/cli_study_missing)
 add_test(NAME cli.modal_h46_json
          COMMAND bladesail_exe modal ${BLADESAIL_SOURCE_DIR}/data/rotors/h46.json --speeds-pct 0,100

@@ -11,6 +11,8 @@
 #include "environment/airwake_grid.hpp"
 #include "environment/environment_loader.hpp"
 #include "operation/operation_loader.hpp"
+#include "optim/regression.hpp"
+#include "optim/regression_schema.hpp"
 #include "optim/study.hpp"
 #include "optim/study_schema.hpp"
 #include "rotor/rotor.hpp"
@@ -68,13 +70,16 @@ void check_document(const json& doc, const std::filesystem::path& file,
 /// analysis/work_limits.hpp; whether a case's airwake data cover its wind)
 /// then fail in `validate` too. A study is loaded as `study` will load it:
 /// its pointers, bounds and expanded cases are checked against the base
-/// documents (optim/study.hpp).
+/// documents (optim/study.hpp). A regression file is loaded with its study
+/// and its names checked against the study's design variables
+/// (optim/regression.hpp).
 void check_work(const std::filesystem::path& file, const std::string& kind,
                 std::vector<InputIssue>& issues) {
   try {
     if (kind == "case") (void)analysis::load_case(file);
     if (kind == "shol") (void)analysis::load_shol(file);
     if (kind == "study") (void)optim::load_study(file);
+    if (kind == "regression") (void)optim::load_regression(file);
   } catch (const InputError& e) {
     issues.insert(issues.end(), e.issues().begin(), e.issues().end());
   }
@@ -156,6 +161,7 @@ const std::vector<InputKind>& input_kinds() {
       {"case", "Case files (kind \"case\")", &analysis::case_schema},
       {"shol", "SHOL files (kind \"shol\")", &analysis::shol_schema},
       {"study", "Study files (kind \"study\")", &optim::study_schema},
+      {"regression", "Regression files (kind \"regression\")", &optim::regression_schema},
       {"airfoil", "Airfoil descriptors (kind \"airfoil\")", &aero::airfoil_schema},
       {"section", "Section driver files (kind \"section\")", &aero::section_schema},
   };

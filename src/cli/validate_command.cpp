@@ -17,7 +17,7 @@ void add_validate_command(CLI::App& app, const Streams& io, Action& action) {
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "validate",
-      "Check rotor, case, SHOL and study files (kind from the top-level \"kind\" key) and the "
+      "Check rotor, case, SHOL, study and regression files (kind from the top-level \"kind\" key) and the "
       "files they refer to. Exit 0 if all are valid, 2 otherwise.");
   cmd->add_option("files", options->files, "Input files")->required();
   cmd->add_flag("--json", options->json, "Print a machine-readable report on stdout");
@@ -52,7 +52,6 @@ void add_planned_commands(CLI::App& app, const Streams& io, Action& action) {
     const char* issue;
   };
   static constexpr Planned kPlanned[] = {
-      {"regress", "Re-run regression studies and compare to baselines", "a later issue"},
       {"report", "HTML report with plots from any of the above", "a later issue"},
   };
   for (const Planned& p : kPlanned) add_planned_command(app, io, action, p.name, p.help, p.issue);
