@@ -1,8 +1,9 @@
 # bladesail: the two newcomer commands and the developer chores.
 #   make demo   install what is missing, build, run the main job on the bundled data
 #   make test   install what is missing, build, run the whole test suite
-# Other targets: build, test-slow (the long example studies), sanitize (ASan+UBSan test run), fuzz / fuzz-ci (libFuzzer harnesses),
-# docs, format, bench, deps, clean.
+# Other targets: build, test-slow (the long example studies), regress (the regression studies
+# against their stored baselines, docs/regression.md), sanitize (ASan+UBSan test run),
+# fuzz / fuzz-ci (libFuzzer harnesses), docs, format, bench, deps, clean.
 
 BUILD    ?= build/release
 ASAN     ?= build/asan
@@ -22,7 +23,7 @@ PACKAGES = cmake make g++ pkg-config libeigen3-dev nlohmann-json3-dev libnlopt-c
 # The fuzz build needs clang with its libFuzzer runtime and OpenMP (tests/fuzz).
 FUZZ_PACKAGES = clang libclang-rt-dev libomp-dev
 
-.PHONY: demo test test-slow build configure deps fuzz-deps sanitize fuzz-build fuzz fuzz-ci docs format \
+.PHONY: demo test test-slow regress build configure deps fuzz-deps sanitize fuzz-build fuzz fuzz-ci docs format \
         bench clean
 
 # Installs whichever of $(1) is missing (apt-get update first, only when needed).
@@ -47,12 +48,18 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
+# Leaves out the labels `slow` and `regress` (the fast regression study runs, label cli).
 test: build
-	cd $(BUILD) && ctest -LE slow --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest -LE 'slow|regress' --output-on-failure -j $(JOBS)
 
 # The long tests the default test command leaves out (label `slow`: the example studies).
 test-slow: build
 	cd $(BUILD) && ctest -L slow --output-on-failure
+
+# Every regression study (the ctest label `regress` and the fast one) with its pass/fail table;
+# the table is also written to results/regress/regress.json and regress.csv.
+regress: build
+	$(BIN) regress studies/regression --threads $(JOBS) --out results/regress
 
 demo: build
 	@rm -rf $(RESULTS) && mkdir -p $(RESULTS)
@@ -75,7 +82,7 @@ sanitize: deps
 	  -DBLADESAIL_SANITIZE=address,undefined
 	cmake --build $(ASAN) -j $(JOBS)
 	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest -LE 'slow|examples' --output-on-failure -j $(JOBS)
+	  ctest -LE 'slow|examples|regress' --output-on-failure -j $(JOBS)
 
 # libFuzzer harnesses (tests/fuzz, docs/validation/fuzzing.md): clang, coverage, ASan + UBSan,
 # assertions on (-O1 -g without NDEBUG); only the libraries the harnesses link are built.

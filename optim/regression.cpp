@@ -1,6 +1,5 @@
 #include "optim/regression.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -74,7 +73,8 @@ bool is_variable(const Study& study, const std::string& name) {
 
 std::string variable_list(const Study& study) {
   std::string list;
-  for (const DesignVariable& v : study.variables) list += (list.empty() ? "\"" : ", \"") + v.name + "\"";
+  for (const DesignVariable& v : study.variables)
+    list += (list.empty() ? "\"" : ", \"") + v.name + "\"";
   return list;
 }
 
@@ -152,10 +152,11 @@ std::string not_converged_reason(const StudySummary& s) {
     case DriverTermination::kCompleted:
       break;
     case DriverTermination::kMaxEvaluations:
-      return "the study did not converge: termination max_evaluations (the budget of " +
-             std::to_string(s.driver_evaluations) +
-             " design points was spent before the stop criterion was met; raise "
-             "max_evaluations or loosen ftol_rel/xtol_rel in the study)";
+      return "the study did not converge: termination max_evaluations (its budget was spent "
+             "after " +
+             std::to_string(s.history.size()) +
+             " design points, before its stop criterion was met; raise max_evaluations or "
+             "loosen ftol_rel/xtol_rel in the study)";
     case DriverTermination::kMaxWallTime:
       return "the study did not converge: termination max_wall_time (max_wall_time_s elapsed)";
     default:
@@ -248,7 +249,8 @@ RegressionBaseline new_baseline(const Study& study, const StudySummary& s,
 ordered_json baseline_json(const Study& study, const RegressionBaseline& b) {
   ordered_json variables = ordered_json::object();
   for (const DesignVariable& v : study.variables) variables[v.name] = b.variables.at(v.name);
-  return {{"program_version", b.program_version}, {"algorithm", b.algorithm},
+  return {{"program_version", b.program_version},
+          {"algorithm", b.algorithm},
           {"seed", b.seed},
           {"termination", b.termination},
           {"objective", b.objective},
@@ -288,14 +290,6 @@ namespace {
 
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
-/// Shortest round-trip text of x (CSV cells), as history.csv writes numbers.
-std::string cell(double x) {
-  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
-  char b[32];
-  const auto r = std::to_chars(b, b + sizeof b, x);
-  return std::string(b, r.ptr);
-}
-
 }  // namespace
 
 json result_json(const RegressionResult& r) {
@@ -307,8 +301,10 @@ json result_json(const RegressionResult& r) {
                     {"tolerance", number_or_null(row.tolerance)},
                     {"pass", row.pass}});
   }
-  return {{"name", r.name},     {"file", r.file.string()},
-          {"passed", r.passed}, {"reason", r.reason},
+  return {{"name", r.name},
+          {"file", r.file.string()},
+          {"passed", r.passed},
+          {"reason", r.reason},
           {"termination", r.termination.empty() ? json(nullptr) : json(r.termination)},
           {"rows", rows}};
 }
@@ -322,8 +318,9 @@ std::string results_csv(const std::vector<RegressionResult>& results) {
         std::string(r.passed ? "true" : "false") + "," + csv_field(r.reason) + "\n";
     if (r.rows.empty()) out << head << ",,,,false," << tail;
     for (const RegressionRow& row : r.rows) {
-      out << head << csv_field(row.quantity) << "," << cell(row.stored) << "," << cell(row.now)
-          << "," << cell(row.tolerance) << "," << (row.pass ? "true" : "false") << "," << tail;
+      out << head << csv_field(row.quantity) << "," << csv_number(row.stored) << ","
+          << csv_number(row.now) << "," << csv_number(row.tolerance) << ","
+          << (row.pass ? "true" : "false") << "," << tail;
     }
   }
   return out.str();

@@ -7,7 +7,10 @@
 //  * Tolerance rule: a value passes iff now and stored are finite and
 //    |now − stored| ≤ rel × |stored| + abs_over_range × range, where range is
 //    the design variable's bound range (upper − lower in the study) or, for
-//    the objective, the baseline's objective_range. NaN and ±inf always fail.
+//    the objective, the baseline's objective_range (what the study gained
+//    from its initial design when recorded). NaN and ±inf always fail.
+//    "Baseline" here is the recorded optimum, not the study's initial
+//    design (which solve.hpp calls the baseline design).
 //  * The rows: one per design variable (study order), then "objective"; now
 //    is the best design of the re-run (StudySummary::best).
 //  * A regression passes only when the baseline exists, was recorded with the
@@ -57,16 +60,18 @@ struct RegressionBaseline {
   std::string program_version;
   std::string algorithm;
   std::uint64_t seed = 0;
-  std::string termination;     ///< "converged" or "completed".
-  double objective = 0.0;      ///< At the recorded best design.
-  double objective_range = 0.0;  ///< |baseline design's objective − objective| when recorded.
+  std::string termination;  ///< "converged" or "completed".
+  double objective = 0.0;   ///< At the recorded best design.
+  /// |objective at the study's initial design − objective| when recorded:
+  /// what the study gained, the scale of the objective's absolute tolerance.
+  double objective_range = 0.0;
   std::map<std::string, double> variables;
   std::string recorded_utc;
 };
 
 struct Regression {
   std::string name;
-  std::filesystem::path file;     ///< As given.
+  std::filesystem::path file;       ///< As given.
   nlohmann::ordered_json document;  ///< The file as read, key order kept (what --update rewrites).
   Study study;
   RegressionTolerances tolerances;
@@ -113,7 +118,8 @@ std::string not_converged_reason(const StudySummary& s);
 RegressionResult compare(const Regression& r, const StudySummary& s);
 
 struct RegressionRun {
-  std::optional<StudySummary> summary;  ///< Unset when not_comparable_reason() kept it from running.
+  std::optional<StudySummary>
+      summary;  ///< Unset when not_comparable_reason() kept it from running.
   RegressionResult result;
 };
 
@@ -121,9 +127,9 @@ struct RegressionRun {
 /// cannot be compared, then compare(). Throws what solve() throws.
 RegressionRun run_regression(const Regression& r, const StudyOptions& options);
 
-/// The baseline a converged re-run records (objective_range as documented:
-/// |baseline design's objective − best objective|, 0 when the baseline
-/// design has no finite objective). Requires not_converged_reason(s) empty.
+/// The baseline a converged re-run records (objective_range as documented;
+/// 0 when the study's initial design has no finite objective). Requires
+/// not_converged_reason(s) empty.
 RegressionBaseline new_baseline(const Study& study, const StudySummary& s,
                                 const std::string& recorded_utc);
 
@@ -132,8 +138,8 @@ nlohmann::ordered_json baseline_json(const Study& study, const RegressionBaselin
 
 /// One line of the --update diff.
 struct BaselineChange {
-  std::string quantity;        ///< A design variable's name, or "objective".
-  std::optional<double> old;   ///< Unset when nothing was stored.
+  std::string quantity;       ///< A design variable's name, or "objective".
+  std::optional<double> old;  ///< Unset when nothing was stored.
   double now = 0.0;
 };
 

@@ -10,21 +10,21 @@ using nlohmann::json;
 using namespace schema;
 
 Node tolerance_schema(const std::string& what, const std::string& range) {
-  return object(
-      "Tolerance of " + what + ": a value passes when it is finite and |now − stored| ≤ rel × " +
-          "|stored| + abs_over_range × " + range + ".",
-      {
-          optional("rel",
-                   number("Relative part: a fraction of the stored value's magnitude.")
-                       .nonnegative()
-                       .dimensionless(),
-                   kDefaultRelTolerance),
-          optional("abs_over_range",
-                   number("Absolute part, as a fraction of " + range + ".")
-                       .nonnegative()
-                       .dimensionless(),
-                   kDefaultAbsOverRangeTolerance),
-      });
+  return object("Tolerance of " + what +
+                    ": a value passes when it is finite and |now − stored| ≤ rel × " +
+                    "|stored| + abs_over_range × " + range + ".",
+                {
+                    optional("rel",
+                             number("Relative part: a fraction of the stored value's magnitude.")
+                                 .nonnegative()
+                                 .dimensionless(),
+                             kDefaultRelTolerance),
+                    optional("abs_over_range",
+                             number("Absolute part, as a fraction of " + range + ".")
+                                 .nonnegative()
+                                 .dimensionless(),
+                             kDefaultAbsOverRangeTolerance),
+                });
 }
 
 Node tolerances_schema() {
@@ -32,8 +32,9 @@ Node tolerances_schema() {
       "How far a re-run may move from the baseline.",
       {
           optional("variables",
-                   tolerance_schema("every design variable", "the variable's bound range (upper − "
-                                                             "lower in the study)"),
+                   tolerance_schema("every design variable",
+                                    "the variable's bound range (upper − "
+                                    "lower in the study)"),
                    json::object()),
           optional("objective", tolerance_schema("the objective", "the baseline's objective_range"),
                    json::object()),
@@ -52,12 +53,10 @@ Node baseline_schema() {
       "later runs must reproduce.",
       {
           required("program_version", string("bladesail version that recorded it.")),
-          required("algorithm",
-                   choice("The study's driver algorithm when it was recorded.",
-                          driver_algorithms())),
-          required("seed", integer("The study's seed when it was recorded.")
-                               .at_least(0)
-                               .dimensionless()),
+          required("algorithm", choice("The study's driver algorithm when it was recorded.",
+                                       driver_algorithms())),
+          required("seed",
+                   integer("The study's seed when it was recorded.").at_least(0).dimensionless()),
           required("termination",
                    choice("How the recorded study ended (only a converged optimizer or a "
                           "completed design of experiments is recorded).",
@@ -67,8 +66,9 @@ Node baseline_schema() {
                           "metric's unit.")
                        .dimensionless()),
           required("objective_range",
-                   number("Scale of the objective's absolute tolerance: |objective of the "
-                          "baseline design − objective at the optimum| when recorded.")
+                   number("Scale of the objective's absolute tolerance: |objective at the "
+                          "study's initial design − objective at the recorded best design|, "
+                          "what the study gained when recorded.")
                        .nonnegative()
                        .dimensionless()),
           required("variables",

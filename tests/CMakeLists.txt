@@ -2,9 +2,11 @@
 # against that module only, so each module's tests build on their own.
 # CTest labels: unit, verification, cli, `examples` (every bundled example at
 # its own settings: the Release run only, `make sanitize` leaves it out), and
-# `slow` for long studies that the default test command (`ctest -LE slow`)
-# leaves out, and `root` for tests that need root (they skip themselves
-# otherwise, e.g. mounting a small tmpfs to fill a disk).
+# `slow` for long studies and `regress` for the regression studies of
+# studies/regression but the fast one (docs/regression.md), which the default
+# test command (`ctest -LE 'slow|regress'`) leaves out, and `root` for tests
+# that need root (they skip themselves otherwise, e.g. mounting a small tmpfs
+# to fill a disk).
 include(GoogleTest)
 
 function(bladesail_test_suite suite module)
@@ -69,6 +71,19 @@ bladesail_cli_exit(cli.run_rotor_file_as_case_exits_2 2 run ${bad}/bad_unknown_k
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad)
 bladesail_cli_exit(cli.planned_command_exits_1 1 report whatever.json)
 bladesail_cli_exit(cli.study_missing_file_exits_2 2 study whatever.json --out ${CMAKE_CURRENT_BINARY_DIR}/cli_study_missing)
+# Regression of optimal settings (docs/regression.md): `bladesail regress` must
+# pass (exit 0) on the committed baselines. The fast one runs in every `make
+# test`; the others carry the label `regress` (`make regress`).
+set(regression_dir ${BLADESAIL_SOURCE_DIR}/studies/regression)
+bladesail_cli_exit(cli.regress_flap_damper_fast 0 regress ${regression_dir}/flap_damper_fast.json)
+file(GLOB regressions CONFIGURE_DEPENDS ${regression_dir}/*.json)
+foreach(file ${regressions})
+  get_filename_component(name ${file} NAME_WE)
+  if(NOT name STREQUAL "flap_damper_fast")
+    add_test(NAME regress.${name} COMMAND bladesail_exe regress ${file} --threads 2)
+    set_tests_properties(regress.${name} PROPERTIES LABELS regress PROCESSORS 2)
+  endif()
+endforeach()
 add_test(NAME cli.modal_h46_json
          COMMAND bladesail_exe modal ${BLADESAIL_SOURCE_DIR}/data/rotors/h46.json --speeds-pct 0,100
                  --json)

@@ -18,11 +18,11 @@ struct Streams {
 using Action = std::function<int()>;
 
 void add_validate_command(CLI::App& app, const Streams& io, Action& action);
-void add_modal_command(CLI::App& app, const Streams& io, Action& action);  // modal_command.cpp
-void add_aero_command(CLI::App& app, const Streams& io, Action& action);   // aero_command.cpp
-void add_run_command(CLI::App& app, const Streams& io, Action& action);    // run_command.cpp
-void add_shol_command(CLI::App& app, const Streams& io, Action& action);   // shol_command.cpp
-void add_study_command(CLI::App& app, const Streams& io, Action& action);  // study_command.cpp
+void add_modal_command(CLI::App& app, const Streams& io, Action& action);    // modal_command.cpp
+void add_aero_command(CLI::App& app, const Streams& io, Action& action);     // aero_command.cpp
+void add_run_command(CLI::App& app, const Streams& io, Action& action);      // run_command.cpp
+void add_shol_command(CLI::App& app, const Streams& io, Action& action);     // shol_command.cpp
+void add_study_command(CLI::App& app, const Streams& io, Action& action);    // study_command.cpp
 void add_regress_command(CLI::App& app, const Streams& io, Action& action);  // regress_command.cpp
 /// Commands not built yet: listed in --help, exit 1 with a note when run.
 void add_planned_commands(CLI::App& app, const Streams& io, Action& action);

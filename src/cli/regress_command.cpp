@@ -98,21 +98,22 @@ std::vector<fs::path> regression_files(const std::vector<std::string>& inputs) {
 }
 
 /// Every file loaded, or one InputError listing the issues of all of them.
-std::vector<optim::Regression> load_all(const std::vector<fs::path>& files, bool update) {
+/// With --out, two files of one name would share DIR/<stem>/: refused.
+std::vector<optim::Regression> load_all(const std::vector<fs::path>& files, const Options& o) {
   std::vector<optim::Regression> out;
   std::vector<InputIssue> issues;
   std::set<std::string> stems;
   for (const fs::path& f : files) {
     try {
-      out.push_back(optim::load_regression(f, !update));
+      out.push_back(optim::load_regression(f, !o.update));
     } catch (const InputError& e) {
       issues.insert(issues.end(), e.issues().begin(), e.issues().end());
     }
-    if (!stems.insert(f.stem().string()).second) {
+    if (!o.out.empty() && !stems.insert(f.stem().string()).second) {
       issues.push_back({f.string(), "",
                         "another regression file is named \"" + f.filename().string() +
-                            "\": their outputs would share the folder --out/" +
-                            f.stem().string() + "; rename one"});
+                            "\": their outputs would share the folder " +
+                            (fs::path(o.out) / f.stem()).string() + "; rename one"});
     }
   }
   if (!issues.empty()) throw InputError(std::move(issues));
@@ -155,6 +156,9 @@ Outcome run_one(const optim::Regression& r, const Options& o, optim::StudyOption
     out.result.file = r.file;
     out.result.termination = optim::termination_name(summary->termination);
     out.result.reason = optim::not_converged_reason(*summary);
+    // A signal after the last transient leaves a converged study, but the
+    // user asked to stop: nothing is recorded (as the final message says).
+    if (out.result.reason.empty() && options.cancel->load()) out.result.reason = "interrupted";
     if (out.result.reason.empty()) {
       const optim::RegressionBaseline b = optim::new_baseline(
           r.study, *summary, analysis::iso8601_utc(std::chrono::system_clock::now()));
@@ -212,8 +216,8 @@ void print_table(const std::vector<Outcome>& outcomes, std::ostream& os) {
     }
   }
   os << "bladesail regress: " << passed << " of " << outcomes.size() << " regressions pass"
-     << (passed == outcomes.size() ? "" : " (" + std::to_string(outcomes.size() - passed) +
-                                              " FAIL)")
+     << (passed == outcomes.size() ? ""
+                                   : " (" + std::to_string(outcomes.size() - passed) + " FAIL)")
      << "\n";
 }
 
@@ -265,7 +269,7 @@ json report_json(const std::vector<Outcome>& outcomes, bool update) {
 int run_regress(const Options& o, const Streams& io) {
   const std::vector<std::string> inputs =
       o.inputs.empty() ? std::vector<std::string>{"studies/regression"} : o.inputs;
-  const std::vector<optim::Regression> regressions = load_all(regression_files(inputs), o.update);
+  const std::vector<optim::Regression> regressions = load_all(regression_files(inputs), o);
   if (!o.out.empty()) prepare_output_dir(o.out, "--out");
   const InterruptHandlers handlers;
   optim::StudyOptions options;

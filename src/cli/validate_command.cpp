@@ -15,10 +15,10 @@ void add_validate_command(CLI::App& app, const Streams& io, Action& action) {
     bool json = false;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand(
-      "validate",
-      "Check rotor, case, SHOL, study and regression files (kind from the top-level \"kind\" key) and the "
-      "files they refer to. Exit 0 if all are valid, 2 otherwise.");
+  CLI::App* cmd = app.add_subcommand("validate",
+                                     "Check rotor, case, SHOL, study and regression files (kind "
+                                     "from the top-level \"kind\" key) and the "
+                                     "files they refer to. Exit 0 if all are valid, 2 otherwise.");
   cmd->add_option("files", options->files, "Input files")->required();
   cmd->add_flag("--json", options->json, "Print a machine-readable report on stdout");
   cmd->callback([&io, &action, options] {

@@ -1,5 +1,8 @@
 #include "core/quoting.hpp"
 
+#include <charconv>
+#include <cmath>
+
 namespace bladesail {
 
 namespace {
@@ -67,6 +70,13 @@ std::string csv_field(std::string_view text) {
     out += c;
   }
   return out + "\"";
+}
+
+std::string csv_number(double x) {
+  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
+  char b[32];  // the longest double, -2.2250738585072014e-308, has 24 characters
+  const auto r = std::to_chars(b, b + sizeof b, x);
+  return std::string(b, r.ptr);
 }
 
 }  // namespace bladesail

@@ -2,7 +2,7 @@
 // a script or a document another program interprets. Gnuplot executes
 // backquotes, macros and new lines in its script text, and HTML interprets
 // markup, and a CSV reader splits at commas and new lines: names are data,
-// never code or structure.
+// never code or structure. Also the one text of a number in a CSV field.
 #pragma once
 
 #include <string>
@@ -25,5 +25,10 @@ std::string html_escape(std::string_view text);
 /// double quote, carriage return or line feed and does not begin or end with
 /// a space; otherwise enclosed in double quotes with every " doubled.
 std::string csv_field(std::string_view text);
+
+/// `x` as one CSV field: the shortest text that reads back as the same
+/// double (std::to_chars), and nan, inf or -inf when not finite, as every
+/// numeric CSV table bladesail writes and CsvTable reads.
+std::string csv_number(double x);
 
 }  // namespace bladesail

@@ -6,9 +6,12 @@
 // folder takes only its regression files, --out writes the table and each
 // study's outputs (nothing is written without it), --json, bad input exits
 // 2, and an interruption exits 130 without recording a baseline.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -168,10 +171,11 @@ TEST_F(RegressCommandTest, AFolderTakesItsRegressionFilesOnlyAndOutWritesTheTabl
   EXPECT_EQ(t["rows"][0]["now"], t["rows"][0]["stored"]);
   EXPECT_EQ(read_json(out / "regress.json"), report);
   const std::string csv = read_text(out / "regress.csv");
-  EXPECT_EQ(csv.rfind("regression,file,quantity,stored,now,tolerance,pass,regression_passed,reason\n"
-                      "tiny,",
-                      0),
-            0u)
+  EXPECT_EQ(
+      csv.rfind("regression,file,quantity,stored,now,tolerance,pass,regression_passed,reason\n"
+                "tiny,",
+                0),
+      0u)
       << csv;
   EXPECT_EQ(read_json(out / "tiny" / "optimum.json")["termination"], "completed");
   for (const char* file : {"history.csv", "summary.txt", "cases.csv", "study.sqlite"}) {

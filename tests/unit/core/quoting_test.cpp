@@ -1,4 +1,7 @@
 // The quoting functions every input-derived text goes through (core/quoting.hpp).
+#include <limits>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "core/quoting.hpp"
@@ -32,6 +35,17 @@ TEST(CsvField, QuotedExactlyWhenAReaderWouldSplitOrTrimIt) {
   EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
   EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
   EXPECT_EQ(csv_field(" padded "), "\" padded \"");
+}
+
+TEST(CsvNumber, ShortestRoundTripTextAndNamesForNonFiniteValues) {
+  EXPECT_EQ(csv_number(1.5), "1.5");
+  EXPECT_EQ(csv_number(2.0), "2");
+  EXPECT_EQ(csv_number(0.1), "0.1");  // not 0.10000000000000001
+  EXPECT_EQ(csv_number(-2.2250738585072014e-308), "-2.2250738585072014e-308");
+  EXPECT_EQ(std::stod(csv_number(1.0 / 3.0)), 1.0 / 3.0);
+  EXPECT_EQ(csv_number(std::numeric_limits<double>::quiet_NaN()), "nan");
+  EXPECT_EQ(csv_number(std::numeric_limits<double>::infinity()), "inf");
+  EXPECT_EQ(csv_number(-std::numeric_limits<double>::infinity()), "-inf");
 }
 
 }  // namespace

@@ -50,6 +50,18 @@ TEST(ToleranceRule, RelativeToTheStoredValuePlusAFractionOfTheRange) {
   EXPECT_FALSE(within_tolerance(std::nextafter(1.5, 2.0), 1.5, Tolerance{0.0, 0.0}, 1.0));
 }
 
+TEST(ToleranceRule, TheBoundaryItselfPassesAndTheNextDoubleBeyondFails) {
+  // Exactly representable: 0.5 × |2| + 0.25 × 4 = 2, so [0, 4] passes.
+  const Tolerance t{0.5, 0.25};
+  EXPECT_EQ(allowed_difference(t, 2.0, 4.0), 2.0);
+  EXPECT_TRUE(within_tolerance(4.0, 2.0, t, 4.0));
+  EXPECT_FALSE(within_tolerance(std::nextafter(4.0, 5.0), 2.0, t, 4.0));
+  EXPECT_TRUE(within_tolerance(0.0, 2.0, t, 4.0));
+  EXPECT_FALSE(within_tolerance(-1e-15, 2.0, t, 4.0));  // |−1e-15 − 2| rounds above 2
+  // The range's sign does not matter (a caller's upper − lower is never negative).
+  EXPECT_EQ(allowed_difference(t, 2.0, -4.0), 2.0);
+}
+
 TEST(ToleranceRule, NanAndInfinityAlwaysFail) {
   const Tolerance wide{1e6, 1e6};
   EXPECT_FALSE(within_tolerance(kNan, 1.0, wide, 1.0));
@@ -93,13 +105,15 @@ class RegressionTest : public bladesail::testing::ScratchDirTest {
                  const json& edits = json::object()) {
     fs::create_directories(dir_ / "studies");
     std::ofstream(dir_ / "studies/bowl.study.json") << testing::analytic_study(driver).dump(2);
-    json r{{"kind", "regression"},
-           {"name", "bowl"},
-           {"description", "the analytic bowl"},
-           {"study", "studies/bowl.study.json"},
-           {"tolerances", {{"per_variable", {{"u", {{"rel", 0.0}, {"abs_over_range", 0.01}}}}}}}};
-    if (!baseline.is_null()) r["baseline"] = baseline;
-    r.merge_patch(edits);
+    // Key order kept as written (not sorted), to see --update keep it.
+    ordered_json r{
+        {"kind", "regression"},
+        {"name", "bowl"},
+        {"description", "the analytic bowl"},
+        {"study", "studies/bowl.study.json"},
+        {"tolerances", {{"per_variable", {{"u", {{"rel", 0.0}, {"abs_over_range", 0.01}}}}}}}};
+    if (!baseline.is_null()) r["baseline"] = ordered_json::parse(baseline.dump());
+    r.merge_patch(ordered_json::parse(edits.dump()));
     std::ofstream(dir_ / "bowl.json") << r.dump(2);
     return dir_ / "bowl.json";
   }
@@ -139,8 +153,7 @@ TEST_F(RegressionTest, TheKnownOptimumAsBaselinePasses) {
 TEST_F(RegressionTest, APerturbedStoredValueFailsItsRowOnly) {
   json b = known_baseline();
   b["variables"]["v"] = 1.05;  // 0.05 from the optimum, tolerance 0.001 × 1.05 + 0.04
-  const RegressionResult r =
-      run_regression(load_regression(write(b)), options()).result;
+  const RegressionResult r = run_regression(load_regression(write(b)), options()).result;
   EXPECT_FALSE(r.passed);
   EXPECT_EQ(r.reason, "out of tolerance: v");
   ASSERT_EQ(r.rows.size(), 3u);
@@ -278,8 +291,8 @@ TEST_F(RegressionTest, AnUpdatedBaselineRoundTripsAndKeepsTheRestOfTheFile) {
   const ordered_json after = ordered_json::parse(bladesail::testing::read_text(file));
   ordered_json rest = after;
   rest.erase("baseline");
-  EXPECT_EQ(rest, before);                  // every other block, in its order
-  EXPECT_EQ(after.begin().key(), "kind");  // key order kept
+  EXPECT_EQ(rest, before);                                       // every other block, in its order
+  EXPECT_EQ(after.begin().key(), "kind");                        // key order kept
   EXPECT_EQ(after["baseline"]["variables"].begin().key(), "u");  // the study's order
   const RegressionRun rerun = run_regression(load_regression(file), options());
   EXPECT_TRUE(rerun.result.passed) << rerun.result.reason;
@@ -290,6 +303,76 @@ TEST_F(RegressionTest, AnUpdatedBaselineRoundTripsAndKeepsTheRestOfTheFile) {
   const std::vector<BaselineChange> again =
       baseline_changes(load_regression(file), new_baseline(r.study, *rerun.summary, "later"));
   for (const BaselineChange& c : again) EXPECT_EQ(c.old, c.now) << c.quantity;
+}
+
+/// A finished study by hand: the baseline (2, 2) with 2.5, then `best` at (3, 1).
+StudySummary summary_by_hand(DriverTermination termination, double best, double violation = 0.0) {
+  StudySummary s;
+  s.termination = termination;
+  s.message = "the driver's words";
+  PointEvaluation base, opt;
+  base.x = {2.0, 2.0};
+  base.objective = 2.5;
+  opt.x = {3.0, 1.0};
+  opt.objective = best;
+  s.history = {base, opt};
+  PointValue vb, vo;
+  vb.terms = {2.5};
+  vo.terms = {best};
+  vo.constraints = {violation};
+  vb.constraints = {0.0};
+  s.values = {vb, vo};
+  s.best = 1;
+  return s;
+}
+
+TEST_F(RegressionTest, ANanObjectiveFailsItsRowEvenWithHugeTolerances) {
+  const Regression r = load_regression(
+      write(known_baseline(), cobyla(),
+            {{"tolerances", {{"objective", {{"rel", 1e6}, {"abs_over_range", 1e6}}}}}}));
+  const RegressionResult nan = compare(r, summary_by_hand(DriverTermination::kConverged, kNan));
+  EXPECT_FALSE(nan.passed);
+  EXPECT_EQ(nan.reason, "out of tolerance: objective");
+  ASSERT_EQ(nan.rows.size(), 3u);
+  EXPECT_TRUE(nan.rows[0].pass);
+  EXPECT_TRUE(nan.rows[1].pass);
+  EXPECT_FALSE(nan.rows[2].pass);
+  EXPECT_TRUE(result_json(nan)["rows"][2]["now"].is_null());
+  // The same summary with the true value passes: the NaN alone failed it.
+  EXPECT_TRUE(compare(r, summary_by_hand(DriverTermination::kConverged, 0.5)).passed);
+}
+
+TEST_F(RegressionTest, OnlyAConvergedOrCompletedStudyWithAFeasibleBestCanPass) {
+  const Regression r = load_regression(write(known_baseline()));
+  EXPECT_TRUE(compare(r, summary_by_hand(DriverTermination::kConverged, 0.5)).passed);
+  EXPECT_TRUE(compare(r, summary_by_hand(DriverTermination::kCompleted, 0.5)).passed);
+  const struct {
+    DriverTermination termination;
+    const char* reason;
+  } failing[] = {
+      {DriverTermination::kMaxEvaluations,
+       "the study did not converge: termination max_evaluations (its budget was spent after 2 "
+       "design points"},
+      {DriverTermination::kMaxWallTime, "the study did not converge: termination max_wall_time"},
+      {DriverTermination::kInterrupted,
+       "the study failed: termination interrupted: the driver's words"},
+      {DriverTermination::kEvaluationFailed,
+       "the study failed: termination evaluation_failed: the driver's words"},
+      {DriverTermination::kSolverFailure,
+       "the study failed: termination solver_failure: the driver's words"},
+  };
+  for (const auto& f : failing) {
+    const RegressionResult x = compare(r, summary_by_hand(f.termination, 0.5));
+    EXPECT_FALSE(x.passed) << f.reason;
+    EXPECT_EQ(x.reason.rfind(f.reason, 0), 0u) << x.reason;
+    EXPECT_EQ(x.rows.size(), 3u);  // the numbers are still shown
+    for (const RegressionRow& row : x.rows) EXPECT_TRUE(row.pass) << row.quantity;
+  }
+  // A violated constraint at the best design (0.5 beyond its limit) fails too.
+  const RegressionResult infeasible =
+      compare(r, summary_by_hand(DriverTermination::kConverged, 0.5, 0.5));
+  EXPECT_FALSE(infeasible.passed);
+  EXPECT_EQ(infeasible.reason.rfind("the best design is infeasible", 0), 0u) << infeasible.reason;
 }
 
 TEST(RegressionReport, NonFiniteValuesAreNullInJsonAndTextIsQuotedInCsv) {
