@@ -209,5 +209,41 @@ TEST_F(ValidateTest, StudyPointersAndBoundsAreCheckedAgainstTheBaseDocuments) {
   EXPECT_NE(bad.err.find("/design_variables/0/upper"), std::string::npos) << bad.err;
 }
 
+TEST_F(ValidateTest, RegressionFilesAreCheckedWithTheirStudyAndItsVariableNames) {
+  json r = read_json_file(kRoot / "studies/regression/flap_damper_fast.json");
+  r["study"] = (kRoot / "studies/regression/studies/flap_damper_fast.study.json").string();
+  const RunResult ok = run_cli({"validate", write("regression.json", r).string()});
+  EXPECT_EQ(ok.code, kExitOk) << ok.err;
+  // Schema: a negative tolerance. Names: a per-variable tolerance and a
+  // stored value of variables the study does not have.
+  json bad = r;
+  bad["tolerances"]["objective"]["rel"] = -0.1;
+  const fs::path schema_file = write("schema.json", bad);
+  const RunResult schema = run_cli({"validate", schema_file.string()});
+  EXPECT_EQ(schema.code, kExitBadInput);
+  EXPECT_NE(schema.err.find(schema_file.string() + ": /tolerances/objective/rel"),
+            std::string::npos)
+      << schema.err;
+  bad = r;
+  bad["tolerances"]["per_variable"] = {{"flap_damper", {{"rel", 0.01}}}};
+  bad["baseline"]["variables"]["droop_stop_deg"] = -1.0;
+  const fs::path names_file = write("names.json", bad);
+  const RunResult names = run_cli({"validate", names_file.string()});
+  EXPECT_EQ(names.code, kExitBadInput);
+  EXPECT_NE(names.err.find(names_file.string() + ": /tolerances/per_variable/flap_damper"),
+            std::string::npos)
+      << names.err;
+  EXPECT_NE(names.err.find(names_file.string() + ": /baseline/variables/droop_stop_deg"),
+            std::string::npos)
+      << names.err;
+  // The study it refers to is checked too.
+  bad = r;
+  bad["study"] = (kRoot / "studies/examples/h46_engage_linear.json").string();
+  const RunResult kind = run_cli({"validate", write("kind.json", bad).string()});
+  EXPECT_EQ(kind.code, kExitBadInput);
+  EXPECT_NE(kind.err.find("expected a study file here, got kind \"case\""), std::string::npos)
+      << kind.err;
+}
+
 }  // namespace
 }  // namespace bladesail::cli
