@@ -183,6 +183,33 @@ TEST_F(RegressCommandTest, AFolderTakesItsRegressionFilesOnlyAndOutWritesTheTabl
   }
 }
 
+TEST_F(RegressCommandTest, OneFailingRegressionOfTwoExitsOneAndBothAreReported) {
+  const fs::path f = recorded();
+  ordered_json doc = ordered_json::parse(read_text(f));
+  doc["name"] = "tiny_off";
+  // The objective's tolerance is 0 × |stored| + 0.01 × objective_range: moved
+  // by objective_range + 1 it fails.
+  doc["baseline"]["objective"] = doc["baseline"]["objective"].get<double>() +
+                                 doc["baseline"]["objective_range"].get<double>() + 1.0;
+  std::ofstream(dir_ / "reg" / "tiny_off.json") << doc.dump(1);
+  const fs::path out = dir_ / "out";
+  const auto r = run_cli({"regress", (dir_ / "reg").string(), "--out", out.string()});
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.out.find("FAIL tiny_off (" + (dir_ / "reg" / "tiny_off.json").string() +
+                       "): out of tolerance: objective"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("FAIL tiny ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bladesail regress: 1 of 2 regressions pass (1 FAIL)"), std::string::npos)
+      << r.out;
+  const json report = read_json(out / "regress.json");
+  EXPECT_FALSE(report["passed"].get<bool>());
+  ASSERT_EQ(report["regressions"].size(), 2u);
+  EXPECT_TRUE(report["regressions"][0]["passed"].get<bool>());  // tiny.json sorts first
+  EXPECT_FALSE(report["regressions"][1]["passed"].get<bool>());
+  EXPECT_FALSE(report["regressions"][1]["rows"][1]["pass"].get<bool>());
+}
+
 TEST_F(RegressCommandTest, WithoutOutNothingIsWritten) {
   const fs::path f = recorded();
   const auto list = [&] {
