@@ -33,7 +33,8 @@ target_link_libraries(fuzz_json_document PUBLIC bladesail_cli)
 target_include_directories(fuzz_json_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fuzz_json_document PRIVATE BLADESAIL_SOURCE_DIR="${BLADESAIL_SOURCE_DIR}")
 foreach(spec "rotor;data/rotors" "airfoil;data/airfoils" "case;studies/examples"
-             "shol;studies/examples" "section;studies/examples" "study;studies/examples")
+             "shol;studies/examples" "section;studies/examples" "study;studies/examples"
+             "regression;studies/regression")
   list(GET spec 0 kind)
   list(GET spec 1 base)
   bladesail_fuzzer(fuzz_json_${kind} fuzz_json_kind.cpp LIBS fuzz_json_document

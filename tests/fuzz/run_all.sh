@@ -29,6 +29,7 @@ seeds() {
     fuzz_json_case | fuzz_json_shol | fuzz_json_section)
       grep -l "\"kind\": *\"${1#fuzz_json_}\"" "$root"/studies/examples/*.json ;;
     fuzz_json_study) echo "$s"/study.json ;;
+    fuzz_json_regression) echo "$root"/studies/regression/*.json ;;
     fuzz_quoting) echo "$s"/quoting.txt ;;
     *) echo "run_all.sh: no seeds for $1" >&2; return 1 ;;
   esac
