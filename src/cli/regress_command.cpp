@@ -14,8 +14,9 @@
 // rewritten atomically, its other blocks kept) and prints the changes; a
 // re-run that did not converge is not recorded. --out DIR: each study's
 // outputs (as `bladesail study` writes them) in DIR/<file stem>/ and the
-// table in DIR/regress.json and DIR/regress.csv; without it nothing is
-// written but, with --update, the regression files. No record of an earlier
+// table in DIR/regress.json and DIR/regress.csv (with --update only
+// regress.json: there is no table); without it nothing is written but,
+// with --update, the regression files. No record of an earlier
 // run is ever reused (a regression must compute every transient anew).
 //
 // Exit 0: every regression passed (every baseline recorded); 1: any failed;
