@@ -48,7 +48,7 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# Leaves out the labels `slow` and `regress` (the fast regression study runs, label cli).
+# Leaves out the labels `slow` and `regress` (the fast regression study runs: cli.regress_flap_damper_fast).
 test: build
 	cd $(BUILD) && ctest -LE 'slow|regress' --output-on-failure -j $(JOBS)
 

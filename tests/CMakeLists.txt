@@ -76,6 +76,10 @@ bladesail_cli_exit(cli.study_missing_file_exits_2 2 study whatever.json --out ${
 # test`; the others carry the label `regress` (`make regress`).
 set(regression_dir ${BLADESAIL_SOURCE_DIR}/studies/regression)
 bladesail_cli_exit(cli.regress_flap_damper_fast 0 regress ${regression_dir}/flap_damper_fast.json)
+# Label examples too: a bundled study at its own settings, the Release run
+# only (about 5 s; some 45 s of CPU under ASan, where the unit tests already
+# cover the command on tiny transients).
+set_tests_properties(cli.regress_flap_damper_fast PROPERTIES LABELS "cli;examples")
 file(GLOB regressions CONFIGURE_DEPENDS ${regression_dir}/*.json)
 foreach(file ${regressions})
   get_filename_component(name ${file} NAME_WE)
