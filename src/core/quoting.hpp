@@ -2,7 +2,7 @@
 // a script or a document another program interprets. Gnuplot executes
 // backquotes, macros and new lines in its script text, and HTML interprets
 // markup, and a CSV reader splits at commas and new lines: names are data,
-// never code or structure.
+// never code or structure. Also the one text of a number in a CSV field.
 #pragma once
 
 #include <string>
