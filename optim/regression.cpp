@@ -123,6 +123,14 @@ Regression load_regression(const fs::path& file, bool check_baseline) {
   r.tolerances = read_tolerances(d["tolerances"]);
   if (d.contains("baseline")) r.baseline = read_baseline(d["baseline"]);
   std::vector<InputIssue> issues;
+  if (r.study.multi_objective()) {
+    // A front has no single optimum to pin: refused rather than compared by its knee alone.
+    issues.push_back({file.string(), "/study",
+                      "expected a study with one objective; \"" + d["study"].get<std::string>() +
+                          "\" has \"objectives\" (a Pareto study), which regress does not "
+                          "compare yet"});
+    throw InputError(std::move(issues));
+  }
   check_names(r, check_baseline, issues);
   if (!issues.empty()) throw InputError(std::move(issues));
   return r;

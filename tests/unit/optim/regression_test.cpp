@@ -250,6 +250,22 @@ TEST_F(RegressionTest, NamesThatAreNotTheStudysVariablesAreInputErrors) {
   }
 }
 
+TEST_F(RegressionTest, AParetoStudyIsRefusedAtItsStudyPointer) {
+  const fs::path file = write(known_baseline());
+  json study = testing::analytic_study({{"algorithm", "pagmo_nsga2"}});
+  study.erase("objective");
+  study["objectives"] = {{{"metric", "max_down_tip_pct_R"}, {"aggregate", "max"}},
+                         {{"aggregate", "design_variable"}, {"variable", "u"}}};
+  std::ofstream(dir_ / "studies/bowl.study.json") << study.dump(2);
+  try {
+    (void)load_regression(file);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(pointers(e), file.string() + " /study\n");
+    EXPECT_NE(std::string(e.what()).find("Pareto"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(RegressionTest, TheSchemaRefusesBadValuesWithTheirPointers) {
   json b = known_baseline();
   b["termination"] = "max_evaluations";
