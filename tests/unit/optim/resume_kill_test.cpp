@@ -33,6 +33,38 @@ std::optional<double> rosenbrock(const testing::AnalyticPoint& p) {
   return (1.0 - a) * (1.0 - a) + 100.0 * (b - a * a) * (b - a * a);
 }
 
+struct KillRuns {
+  bool ok = true;         ///< Every child was killed or finished successfully.
+  int kills = 0;          ///< Children killed by SIGKILL.
+  bool finished = false;  ///< The last child finished the study.
+};
+
+/// Runs the study in child processes, each killed with SIGKILL after 5..47 ms
+/// (a fixed sequence: the test is repeatable), until one finishes (at most 60).
+KillRuns kill_repeatedly(const Study& study, const StudyOptions& recorded) {
+  KillRuns k;
+  for (int attempt = 0; attempt < 60 && !k.finished && k.ok; ++attempt) {
+    const pid_t child = fork();
+    if (child < 0) return {false, k.kills, false};
+    if (child == 0) {
+      const StudySummary s = solve(study, recorded);
+      _exit(s.success() ? 0 : 3);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5 + (attempt * 17) % 43));
+    kill(child, SIGKILL);
+    int status = 0;
+    if (waitpid(child, &status, 0) != child) return {false, k.kills, false};
+    if (WIFEXITED(status)) {
+      k.ok = WEXITSTATUS(status) == 0;
+      k.finished = true;
+    } else {
+      k.ok = WIFSIGNALED(status);
+      ++k.kills;
+    }
+  }
+  return k;
+}
+
 TEST(ResumeAfterSigkill, SameOptimumAndOneRowPerDistinctEvaluation) {
   const fs::path dir = fs::temp_directory_path() / "bladesail_resume_kill";
   fs::remove_all(dir);
@@ -53,29 +85,10 @@ TEST(ResumeAfterSigkill, SameOptimumAndOneRowPerDistinctEvaluation) {
 
   StudyOptions recorded = plain;
   recorded.record = dir / "study.sqlite";
-  int kills = 0;
-  bool finished = false;
-  for (int attempt = 0; attempt < 60 && !finished; ++attempt) {
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-      const StudySummary s = solve(study, recorded);
-      _exit(s.success() ? 0 : 3);
-    }
-    // Kill after 5..47 ms (a fixed sequence: the test is repeatable).
-    std::this_thread::sleep_for(std::chrono::milliseconds(5 + (attempt * 17) % 43));
-    kill(child, SIGKILL);
-    int status = 0;
-    ASSERT_EQ(waitpid(child, &status, 0), child);
-    if (WIFEXITED(status)) {
-      ASSERT_EQ(WEXITSTATUS(status), 0);
-      finished = true;
-    } else {
-      ASSERT_TRUE(WIFSIGNALED(status));
-      ++kills;
-    }
-  }
-  EXPECT_GE(kills, 3);
+  const KillRuns k = kill_repeatedly(study, recorded);
+  ASSERT_TRUE(k.ok);
+  EXPECT_GE(k.kills, 3);
+  const bool finished = k.finished;
 
   std::atomic<long> runs{0};
   recorded.runner = testing::analytic_runner(rosenbrock, {}, &runs);
@@ -126,28 +139,9 @@ TEST(ResumeAfterSigkill, Nsga2ReachesTheSameFinalPopulation) {
 
   StudyOptions recorded = plain;
   recorded.record = dir / "study.sqlite";
-  int kills = 0;
-  bool finished = false;
-  for (int attempt = 0; attempt < 60 && !finished; ++attempt) {
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-      const StudySummary s = solve(study, recorded);
-      _exit(s.success() ? 0 : 3);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5 + (attempt * 17) % 43));
-    kill(child, SIGKILL);
-    int status = 0;
-    ASSERT_EQ(waitpid(child, &status, 0), child);
-    if (WIFEXITED(status)) {
-      ASSERT_EQ(WEXITSTATUS(status), 0);
-      finished = true;
-    } else {
-      ASSERT_TRUE(WIFSIGNALED(status));
-      ++kills;
-    }
-  }
-  EXPECT_GE(kills, 3);
+  const KillRuns k = kill_repeatedly(study, recorded);
+  ASSERT_TRUE(k.ok);
+  EXPECT_GE(k.kills, 3);
   const StudySummary resumed = solve(study, recorded);
   ASSERT_TRUE(resumed.success()) << resumed.message;
   EXPECT_EQ(population(resumed), population(reference));
