@@ -185,6 +185,25 @@ TEST_F(ParetoSolveTest, Nsga2ApproachesTheZdt1Front) {
   EXPECT_GT(s.pareto->hypervolume, 0.95 * 2.0 / 3.0);
 }
 
+TEST_F(ParetoSolveTest, Nsga2ApproachesTheTwoBowlsFront) {
+  StudyOptions o;
+  o.runner = testing::analytic_runner(bowl_1, bowl_3);
+  json doc = pareto_study(nsga2(40, 60), {kDown, kUp});
+  doc["pareto"] = {{"hypervolume_reference", {8.0, 8.0}}};
+  const StudySummary s = solve(load(doc), o);
+  ASSERT_TRUE(s.success()) << s.message;
+  ASSERT_GE(s.pareto->front.size(), 20u);
+  std::vector<std::vector<double>> truth;
+  for (int k = 0; k <= 4000; ++k) {   // 0.003 apart: the sampling adds < 0.002
+    const double t = 2.0 * k / 4000;  // u = v = 1 + t
+    truth.push_back({2 * t * t, 2 * (2 - t) * (2 - t)});
+  }
+  // The ZDT1 test's IGD bound scaled to this front's range 8 (0.16), and 95 %
+  // of its hypervolume 160/3 to (8, 8).
+  EXPECT_LT(igd(front_objectives(s), truth), 0.16);
+  EXPECT_GT(s.pareto->hypervolume, 0.95 * 160.0 / 3.0);
+}
+
 TEST_F(ParetoSolveTest, Nsga2IsReproducibleForItsSeedAndKeepsInfeasibleDesignsOffTheFront) {
   StudyOptions o;
   o.runner = testing::analytic_runner(bowl_1, bowl_3);
