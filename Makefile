@@ -78,20 +78,30 @@ demo: build
 	@echo "  $(RESULTS)/study_spoiler/summary.txt, optimum.json, cases.svg: baseline vs optimum per case;"
 	@echo "  Pareto front: $(RESULTS)/pareto_spoiler_torque/pareto.svg, pareto.csv, summary.txt)"
 
-# The unit, verification and cli tests (not the bundled examples) once more under AddressSanitizer and
-# UndefinedBehaviorSanitizer (optimized, with frame pointers, to keep it quick).
+# The long physics tests that `make sanitize` leaves out: each runs the same code as a shorter
+# sibling that it keeps (the modal-space periodic starts, the other transients), and together they
+# took 334 s of its 352 s under ASan (measured 2026-12-23); `make test` runs them all in Release.
+ASAN_SKIP := PeriodicStartsAtLowRotorSpeedSettleInFullSpace
+ASAN_SKIP := $(ASAN_SKIP)|JacobiIntegralIsConservedAtConstantRotorSpeed
+ASAN_SKIP := $(ASAN_SKIP)|CobylaOnTheWorstCaseAndIpoptOnTheEpigraphAgree
+ASAN_SKIP := $(ASAN_SKIP)|HubAndLaggingBladeOscillateAtTheCoupledFrequency
+ASAN_SKIP := $(ASAN_SKIP)|DefaultModalSpaceAgreesWithTheFullSpaceAndImpactsMeanTheSame
+
+# The unit, verification and cli tests (not the bundled examples, not ASAN_SKIP) once more under
+# AddressSanitizer and UndefinedBehaviorSanitizer (optimized, with frame pointers and line tables
+# only, -g1: reports keep functions, files and lines, and the build is quicker).
 sanitize: deps
 	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLADESAIL_BUILD_BENCHMARKS=OFF \
-	  -DBLADESAIL_SANITIZE=address,undefined
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DBLADESAIL_SANITIZE=address,undefined
 	cmake --build $(ASAN) -j $(JOBS)
 	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest -LE 'slow|examples|regress' --output-on-failure -j $(JOBS)
+	  ctest -LE 'slow|examples|regress' -E '$(ASAN_SKIP)' --output-on-failure -j $(JOBS)
 
 # libFuzzer harnesses (tests/fuzz, docs/validation/fuzzing.md): clang, coverage, ASan + UBSan,
-# assertions on (-O1 -g without NDEBUG); only the libraries the harnesses link are built.
+# assertions on (-O1 -g1 without NDEBUG); only the libraries the harnesses link are built.
 fuzz-build: fuzz-deps
 	cmake -S . -B $(FUZZ) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" -DBLADESAIL_BUILD_TESTS=OFF \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DBLADESAIL_BUILD_TESTS=OFF \
 	  -DBLADESAIL_BUILD_BENCHMARKS=OFF -DBLADESAIL_FUZZ=ON
 	cmake --build $(FUZZ) -j $(JOBS) --target fuzz_all
 
