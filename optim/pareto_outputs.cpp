@@ -8,6 +8,7 @@
 #include "core/quoting.hpp"
 #include "core/version.hpp"
 #include "optim/aggregate.hpp"
+#include "optim/study_run.hpp"
 
 namespace bladesail::optim {
 
@@ -130,12 +131,6 @@ void write_csv(const Study& study, const StudySummary& s, const fs::path& file) 
   f.commit();
 }
 
-std::string number(double v, int precision = 4) {
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
-
 }  // namespace
 
 json pareto_json(const Study& study, const StudySummary& s) {
@@ -208,19 +203,19 @@ std::string pareto_report(const Study& study, const StudySummary& s) {
     o << "  " << std::setw(10) << row.label;
     for (std::size_t j = 0; j < labels.size(); ++j) {
       o << std::setw(std::max<std::size_t>(14, labels[j].size() + 2))
-        << (p.ok ? number(p.objectives[j]) : "failed");
+        << (p.ok ? report_number(p.objectives[j]) : "failed");
     }
     for (std::size_t i = 0; i < study.variables.size(); ++i) {
       o << std::setw(std::max<std::size_t>(12, study.variables[i].name.size() + 2))
-        << number(p.x[i], 6);
+        << report_number(p.x[i], 6);
     }
     o << row.role << "\n";
   }
-  o << "Knee: P" << *r.knee + 1 << " (distance " << number(r.knee_distance, 3)
+  o << "Knee: P" << *r.knee + 1 << " (distance " << report_number(r.knee_distance, 3)
     << " from the line between the extremes, objectives normalized by the front's range)\n"
-    << "Hypervolume " << number(r.hypervolume, 6) << " to the reference (";
+    << "Hypervolume " << report_number(r.hypervolume, 6) << " to the reference (";
   for (std::size_t j = 0; j < r.reference.size(); ++j)
-    o << (j ? ", " : "") << number(r.reference[j]);
+    o << (j ? ", " : "") << report_number(r.reference[j]);
   o << ") " << (r.reference_given ? "given in the study" : "by the default rule") << "\n";
   if (!r.subproblems.empty()) {
     o << "\nSubproblems (" << r.subproblems.size() << "):\n";
@@ -228,7 +223,7 @@ std::string pareto_report(const Study& study, const StudySummary& s) {
       o << "  " << std::setw(10) << p.role << "chain " << std::setw(3) << p.chain << "min "
         << labels[p.objective];
       for (std::size_t q = 0; p.role == "level" && q < p.epsilon.size(); ++q) {
-        o << ", " << labels[q + 1] << " <= " << number(p.epsilon[q]);
+        o << ", " << labels[q + 1] << " <= " << report_number(p.epsilon[q]);
       }
       o << ": " << termination_name(p.termination) << ", " << p.evaluations << " evaluations"
         << (p.best ? ", best design point " + std::to_string(*p.best) : ", no feasible design")

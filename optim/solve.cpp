@@ -100,15 +100,7 @@ bool StudySummary::success() const {
   }
 }
 
-namespace {
-
-std::string number(double v, int precision = 4) {
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string metric_label(const MetricAggregate& m) {
   const char* a = m.aggregate == Aggregate::kEpigraph ? "max" : aggregate_name(m.aggregate);
@@ -141,20 +133,20 @@ std::string StudySummary::one_line(const Study& study) const {
     const std::vector<std::string> labels = objective_labels(study);
     o << "front of " << pareto->front.size() << " designs, knee";
     for (std::size_t j = 0; j < labels.size(); ++j) {
-      o << (j ? ", " : " ") << labels[j] << " " << number(history[*best].objectives[j]);
+      o << (j ? ", " : " ") << labels[j] << " " << report_number(history[*best].objectives[j]);
     }
   } else if (pareto) {
     o << "no feasible design, no front";
   } else if (best && values[*best].ok) {
-    o << objective_label(study) << " " << number(history[*best].objective);
-    if (history.front().ok) o << " (baseline " << number(history.front().objective) << ")";
+    o << objective_label(study) << " " << report_number(history[*best].objective);
+    if (history.front().ok) o << " (baseline " << report_number(history.front().objective) << ")";
     if (!values[*best].feasible()) o << ", INFEASIBLE";
   } else {
     o << "no design evaluated";
   }
   o << ", " << history.size() << " design points, " << statistics.case_runs << " transients run ("
     << statistics.reused_runs << " reused, " << statistics.failed_runs << " failed), "
-    << number(wall_time_s, 3) << " s";
+    << report_number(wall_time_s, 3) << " s";
   return o.str();
 }
 
@@ -172,17 +164,17 @@ std::string StudySummary::full_report(const Study& study) const {
   }
   const PointEvaluation& b = history[*best];
   const PointEvaluation& base = history.front();
-  o << "Objective (" << objective_label(study) << "): best " << number(b.objective) << ", baseline "
-    << number(base.objective) << "\n\nDesign variables:\n";
+  o << "Objective (" << objective_label(study) << "): best " << report_number(b.objective)
+    << ", baseline " << report_number(base.objective) << "\n\nDesign variables:\n";
   o << std::left << std::setw(28) << "  name" << std::setw(12) << "baseline" << std::setw(12)
     << "best" << std::setw(12) << "lower" << std::setw(12) << "upper"
     << "\n";
   for (std::size_t i = 0; i < study.variables.size(); ++i) {
     const DesignVariable& v = study.variables[i];
     const bool at_bound = b.x[i] <= v.lower + 1e-9 * v.scale || b.x[i] >= v.upper - 1e-9 * v.scale;
-    o << "  " << std::setw(26) << v.name << std::setw(12) << number(base.x[i], 6) << std::setw(12)
-      << number(b.x[i], 6) << std::setw(12) << number(v.lower, 6) << std::setw(12)
-      << number(v.upper, 6) << (at_bound ? "at bound" : "") << "\n";
+    o << "  " << std::setw(26) << v.name << std::setw(12) << report_number(base.x[i], 6)
+      << std::setw(12) << report_number(b.x[i], 6) << std::setw(12) << report_number(v.lower, 6)
+      << std::setw(12) << report_number(v.upper, 6) << (at_bound ? "at bound" : "") << "\n";
   }
   if (!study.metric_constraints.empty()) {
     o << "\nConstraints on metrics:\n";
@@ -190,8 +182,9 @@ std::string StudySummary::full_report(const Study& study) const {
       const MetricConstraint& c = study.metric_constraints[j];
       const double value = b.constraint_values[j], limit = constraint_limits[j];
       o << "  " << aggregate_name(c.of.aggregate) << " of " << c.of.metric
-        << " <= " << number(limit) << ": best " << number(value) << ", baseline "
-        << number(base.constraint_values[j]) << "  " << constraint_status(value, limit) << "\n";
+        << " <= " << report_number(limit) << ": best " << report_number(value) << ", baseline "
+        << report_number(base.constraint_values[j]) << "  " << constraint_status(value, limit)
+        << "\n";
     }
   }
   o << "\nCases (objective metric " << study.objective.metric
@@ -207,17 +200,17 @@ std::string StudySummary::full_report(const Study& study) const {
   for (std::size_t k : order) {
     o << "  " << std::setw(60) << study.cases[k].id << " best "
       << (b.cases[k].values.empty() ? std::string(case_status_name(b.cases[k].status))
-                                    : number(value(b, k)))
+                                    : report_number(value(b, k)))
       << ", baseline "
       << (base.cases[k].values.empty() ? std::string(case_status_name(base.cases[k].status))
-                                       : number(value(base, k)))
+                                       : report_number(value(base, k)))
       << "\n";
   }
   o << "\nEvaluations: " << history.size() << " design points (" << driver_evaluations
     << " requested by the driver), " << statistics.case_runs << " transients run, "
     << statistics.reused_runs << " taken from the record, " << statistics.failed_runs << " failed; "
-    << number(statistics.run_time_s, 4) << " s in transients, " << number(wall_time_s, 4)
-    << " s wall time\n";
+    << report_number(statistics.run_time_s, 4) << " s in transients, "
+    << report_number(wall_time_s, 4) << " s wall time\n";
   std::size_t listed = 0;
   for (std::size_t i = 0; i < history.size(); ++i) {
     for (std::size_t k = 0; k < history[i].cases.size(); ++k) {

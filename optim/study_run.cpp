@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <map>
+#include <sstream>
 
 namespace bladesail::optim {
 
@@ -31,6 +33,12 @@ std::vector<double> per_case(const PointEvaluation& p, std::size_t m) {
   }
   for (const CaseOutcome& c : p.cases) v.push_back(c.values.empty() ? largest : c.values[m]);
   return v;
+}
+
+std::string report_number(double v, int precision) {
+  std::ostringstream o;
+  o << std::setprecision(precision) << v;
+  return o.str();
 }
 
 double normalized(double value, double limit) {

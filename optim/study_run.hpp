@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "optim/driver.hpp"
@@ -40,6 +41,9 @@ std::vector<double> constraint_limits(const Study& study, const PointEvaluation&
 
 /// The box, the baseline and the sizes of the study's DriverProblem (no functions set).
 DriverProblem problem_shape(const Study& study);
+
+/// A number as the text reports print it: `precision` significant digits.
+std::string report_number(double v, int precision = 4);
 
 /// x from a driver's z, inside the bounds (z at its upper bound may round just past it).
 std::vector<double> design_of(const Study& study, const std::vector<double>& z);
