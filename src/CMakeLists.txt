@@ -33,6 +33,9 @@ bladesail_module(dynamics
 bladesail_module(analysis DEPENDS bladesail_dynamics bladesail_control
   PRIVATE_DEPENDS OpenMP::OpenMP_CXX)
 
+# Plots (gnuplot scripts beside their data) and the HTML report of output folders.
+bladesail_module(report DEPENDS bladesail_core)
+
 add_library(bladesail INTERFACE)
 target_link_libraries(bladesail INTERFACE bladesail_analysis)
 
@@ -41,7 +44,7 @@ file(GLOB BLADESAIL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cl
 list(REMOVE_ITEM BLADESAIL_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_main.cpp)
 add_library(bladesail_cli STATIC ${BLADESAIL_CLI_SOURCES})
-target_link_libraries(bladesail_cli PUBLIC bladesail bladesail_optim CLI11::CLI11)
+target_link_libraries(bladesail_cli PUBLIC bladesail bladesail_optim bladesail_report CLI11::CLI11)
 
 add_executable(bladesail_exe cli/main.cpp)
 set_target_properties(bladesail_exe PROPERTIES OUTPUT_NAME bladesail

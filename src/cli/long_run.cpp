@@ -5,7 +5,6 @@
 #include <ostream>
 
 #include "core/error.hpp"
-#include "core/process.hpp"
 
 namespace bladesail::cli {
 
@@ -107,21 +106,6 @@ void check_record(const fs::path& record, bool resume, const std::string& comman
     err << "bladesail " << command << ": --resume: nothing recorded in " << record.string()
         << " yet: starting the " << what << "\n";
   }
-}
-
-bool draw_plot(const fs::path& dir, const std::string& script, const std::string& svg,
-               const std::string& command, std::ostream& err) {
-  const std::string log = fs::path(script).stem().string() + "_gnuplot.log";
-  const ProcessResult r = run_process({"gnuplot", {script}, dir, {}, log});
-  std::error_code ec;
-  const bool log_empty = fs::file_size(dir / log, ec) == 0 && !ec;
-  if (log_empty) fs::remove(dir / log, ec);
-  if (r.succeeded()) return true;
-  fs::remove(dir / svg, ec);  // a partial plot is no plot
-  err << "bladesail " << command << ": gnuplot could not draw " << svg << ": " << r.describe();
-  if (!log_empty) err << " (see " << (dir / log).string() << ")";
-  err << "; install gnuplot-nox, then run `gnuplot " << script << "` in " << dir.string() << "\n";
-  return false;
 }
 
 }  // namespace bladesail::cli

@@ -1,8 +1,7 @@
 // What the long-running commands (shol, study) share: Ctrl-C / SIGTERM
 // handling that lets running transients finish, the exit status of an
 // interrupted run, the check that a folder's evaluation record is resumed
-// only on purpose, the resume command line a user can paste, and drawing a
-// saved gnuplot script without a shell.
+// only on purpose, and the resume command line a user can paste.
 #pragma once
 
 #include <signal.h>
@@ -61,11 +60,5 @@ void remove_stale_files(const std::vector<std::filesystem::path>& files);
 /// ("shol") and `what` ("sweep") word the messages.
 void check_record(const std::filesystem::path& record, bool resume, const std::string& command,
                   const std::string& what, std::ostream& err);
-
-/// Runs `gnuplot SCRIPT` in `dir` (argument vector, no shell), which draws
-/// dir/svg. False, with a note on err and no svg left, if it cannot (gnuplot
-/// missing or failing: its output goes to dir/<script stem>_gnuplot.log).
-bool draw_plot(const std::filesystem::path& dir, const std::string& script, const std::string& svg,
-               const std::string& command, std::ostream& err);
 
 }  // namespace bladesail::cli

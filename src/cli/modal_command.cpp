@@ -20,6 +20,7 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "cli/long_run.hpp"
+#include "report/gnuplot.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/quoting.hpp"
@@ -287,7 +288,7 @@ void write_fan_files(const Json& fan, const fs::path& dir, std::ostream& err) {
   remove_stale_files({dir / "fan.svg", dir / "fan_gnuplot.log"});
   write_csv(fan, dir);
   write_file_atomic(dir / "fan.gp", fan_script(fan));
-  (void)draw_plot(dir, "fan.gp", "fan.svg", "modal", err);
+  (void)report::draw_plot(dir, "fan.gp", "fan.svg", "modal", err);
 }
 
 int run_modal(const ModalOptions& o, const Streams& io) {

@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "cli/long_run.hpp"
+#include "report/gnuplot.hpp"
 #include "cli/shol_sweep.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
@@ -140,7 +141,7 @@ ParetoSholOutcome run_pareto_shol(const optim::Study& study, const optim::StudyS
   write_file_atomic(out / "pareto_shol.gp", analysis::shol_overlay_gnuplot_script(
                                                 title, "pareto_shol.gp", "pareto_shol.svg",
                                                 max_speed_kt > 0.0 ? max_speed_kt : 60.0, curves));
-  outcome.drawn = draw_plot(out, "pareto_shol.gp", "pareto_shol.svg", "study", err);
+  outcome.drawn = report::draw_plot(out, "pareto_shol.gp", "pareto_shol.svg", "study", err);
   return outcome;
 }
 

@@ -40,6 +40,7 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "cli/long_run.hpp"
+#include "report/gnuplot.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "core/output_file.hpp"
@@ -135,8 +136,8 @@ void write_outputs(const optim::Study& study, const optim::StudySummary& s, cons
   const bool interrupted = s.termination == optim::DriverTermination::kInterrupted;
   optim::write_study_outputs(study, s, dir, interrupted ? "INCOMPLETE: interrupted" : "");
   if (s.best) {
-    (void)(draw_plot(dir, "convergence.gp", "convergence.svg", "regress", err) &&
-           draw_plot(dir, "cases.gp", "cases.svg", "regress", err));
+    (void)(report::draw_plot(dir, "convergence.gp", "convergence.svg", "regress", err) &&
+           report::draw_plot(dir, "cases.gp", "cases.svg", "regress", err));
   }
 }
 

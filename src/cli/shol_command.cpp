@@ -33,6 +33,7 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "cli/long_run.hpp"
+#include "report/gnuplot.hpp"
 #include "cli/shol_sweep.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
@@ -80,7 +81,7 @@ bool plot(const analysis::SholProblem& p, const analysis::SholResult& r,
   const std::string title = r.complete ? p.name : p.name + " (incomplete)";
   write_file_atomic(out / "shol.gp",
                     analysis::shol_gnuplot_script(title, p.search.max_speed_kt, overlays));
-  return draw_plot(out, "shol.gp", "shol.svg", "shol", err);
+  return report::draw_plot(out, "shol.gp", "shol.svg", "shol", err);
 }
 
 void print_summary(const analysis::SholProblem& p, const analysis::SholResult& r,

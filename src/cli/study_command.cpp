@@ -42,6 +42,7 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "cli/long_run.hpp"
+#include "report/gnuplot.hpp"
 #include "cli/pareto_shol.hpp"
 #include "core/content_hash.hpp"
 #include "core/error.hpp"
@@ -211,9 +212,9 @@ int run_study(const Options& o, const Streams& io) {
   const std::string note = interrupted ? "INCOMPLETE: interrupted; resume with " + resume : "";
   optim::write_study_outputs(study, s, out, note);
   const bool drawn = s.best &&
-                     draw_plot(out, "convergence.gp", "convergence.svg", "study", io.err) &&
-                     draw_plot(out, "cases.gp", "cases.svg", "study", io.err) &&
-                     (!s.pareto || draw_plot(out, "pareto.gp", "pareto.svg", "study", io.err));
+                     report::draw_plot(out, "convergence.gp", "convergence.svg", "study", io.err) &&
+                     report::draw_plot(out, "cases.gp", "cases.svg", "study", io.err) &&
+                     (!s.pareto || report::draw_plot(out, "pareto.gp", "pareto.svg", "study", io.err));
   const std::optional<ParetoSholOutcome> shol =
       pareto_shol_phase(study, s, o, handlers, finished, tty, io.err);
   if (o.json) {

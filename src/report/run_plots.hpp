@@ -1,0 +1,33 @@
+// The time-history plots of one `bladesail run` output folder (its
+// history.csv and metrics.json): tip deflection of each blade against time
+// and against rotor speed with the tip clearance line, hinge flap and lag
+// angles with the stop angles and the stop-contact intervals shaded, rotor
+// speed, root moments and rotor torque. Each plot is a gnuplot script and its
+// data written into an output folder, drawn there as an SVG when gnuplot is
+// present; `bladesail run --plots` and `bladesail report` share them.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace bladesail::report {
+
+/// One plot: its script and SVG in the output folder.
+struct Plot {
+  std::string stem;    ///< File stem of the script, data and SVG ("tip_vs_time").
+  std::string title;   ///< What it shows, for a caption.
+  bool drawn = false;  ///< The SVG exists (gnuplot present and succeeded).
+};
+
+/// Writes the plots of the run folder `run_dir` into `out_dir` (which may be
+/// `run_dir`) and draws them; a plot gnuplot cannot draw is noted on `err`
+/// (naming `command`) and returned with drawn = false. Throws InputError if
+/// run_dir holds no completed run (metrics.json with status "completed" and
+/// history.csv), OutputError if a file cannot be written.
+std::vector<Plot> write_run_plots(const std::filesystem::path& run_dir,
+                                  const std::filesystem::path& out_dir, const std::string& command,
+                                  std::ostream& err);
+
+}  // namespace bladesail::report
