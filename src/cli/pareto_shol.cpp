@@ -4,12 +4,12 @@
 #include <ostream>
 
 #include "cli/long_run.hpp"
-#include "report/gnuplot.hpp"
 #include "cli/shol_sweep.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "optim/pareto_shol.hpp"
 #include "optim/recorder.hpp"
+#include "report/gnuplot.hpp"
 
 namespace bladesail::cli {
 

@@ -40,13 +40,14 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "cli/long_run.hpp"
-#include "report/gnuplot.hpp"
+#include "cli/progress_line.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "core/output_file.hpp"
 #include "core/version.hpp"
 #include "optim/regression.hpp"
 #include "optim/study_outputs.hpp"
+#include "report/gnuplot.hpp"
 
 namespace bladesail::cli {
 
@@ -277,21 +278,33 @@ int run_regress(const Options& o, const Streams& io) {
   optim::StudyOptions options;
   options.threads = o.threads;
   options.cancel = handlers.token();
-  if (o.interrupt_after > 0) {
-    auto finished = std::make_shared<long>(0);
-    options.progress = [finished, n = o.interrupt_after](const optim::StudyProgress&) {
+  ProgressLine line(io.err, "regress", &io.err == &std::cerr && ProgressLine::wanted(o.json));
+  const auto finished = std::make_shared<long>(0);
+  std::size_t current = 0;  // index of the running regression
+  std::string name;
+  if (line.enabled() || o.interrupt_after > 0) {
+    options.progress = [&, n = o.interrupt_after](const optim::StudyProgress& p) {
+      const double within = p.max_points ? static_cast<double>(p.points) / p.max_points : 0.0;
+      line.update("regression " + std::to_string(current + 1) + "/" +
+                      std::to_string(regressions.size()) + " (" + name + "): design point " +
+                      std::to_string(p.points + 1) + "/" + std::to_string(p.max_points),
+                  (static_cast<double>(current) + within) / regressions.size());
       if (++*finished == n) std::raise(SIGINT);
     };
   }
   std::vector<Outcome> outcomes;
   bool interrupted = false;
-  for (const optim::Regression& r : regressions) {
+  for (; current < regressions.size(); ++current) {
+    const optim::Regression& r = regressions[current];
+    name = r.name;
+    line.clear();
     io.err << "bladesail regress: " << (o.update ? "recording " : "running ") << r.name << " ("
            << r.file.string() << ")\n";
     outcomes.push_back(run_one(r, o, options, io.err));
     interrupted = outcomes.back().interrupted || handlers.signal() != 0;
     if (interrupted) break;
   }
+  line.clear();
   const json report = report_json(outcomes, o.update);
   if (!o.out.empty()) {
     write_file_atomic(fs::path(o.out) / "regress.json", report.dump(2) + "\n");

@@ -17,15 +17,15 @@
 // The hidden `--interrupt-after N` raises SIGINT after N finished transients:
 // a test hook that drives the real signal path deterministically.
 #include <signal.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <csignal>
-#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -33,12 +33,13 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "cli/long_run.hpp"
-#include "report/gnuplot.hpp"
+#include "cli/progress_line.hpp"
 #include "cli/shol_sweep.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/process.hpp"
 #include "optim/recorder.hpp"
+#include "report/gnuplot.hpp"
 
 namespace bladesail::cli {
 
@@ -103,6 +104,26 @@ void print_summary(const analysis::SholProblem& p, const analysis::SholResult& r
      << (out / "shol.gp").string() << "\n";
 }
 
+/// What the passes so far found: ", lowest limit 55-60 kt at 120 deg" (the
+/// bracket of the direction with the lowest safe speed once any direction
+/// met an unsafe speed), else ", safe to 40 kt in every direction".
+std::string envelope_so_far(const analysis::SholResult& r) {
+  const analysis::SholDirection* low = nullptr;
+  double safe_everywhere = std::numeric_limits<double>::infinity();
+  for (const analysis::SholDirection& d : r.directions) {
+    if (d.unsafe_kt && (!low || d.limit_kt < low->limit_kt)) low = &d;
+    safe_everywhere = std::min(safe_everywhere, d.limit_kt);
+  }
+  std::ostringstream os;
+  if (low) {
+    os << ", lowest limit " << low->limit_kt << "-" << *low->unsafe_kt << " kt at "
+       << low->direction_deg << " deg";
+  } else if (!r.directions.empty()) {
+    os << ", safe to " << safe_everywhere << " kt in every direction";
+  }
+  return os.str();
+}
+
 /// Runs the sweep through the record with SIGINT/SIGTERM handled; the signal
 /// that stopped it, or 0.
 struct Sweep {
@@ -111,20 +132,25 @@ struct Sweep {
 };
 
 Sweep run_sweep(analysis::SholProblem& p, optim::EvaluationRecorder& record, const fs::path& out,
-                const std::string& resume, long interrupt_after, std::ostream& err) {
-  const bool tty = &err == &std::cerr && isatty(fileno(stderr));
-  long finished = 0;  // progress() is serialized by run_shol
-  const analysis::ProgressCallback progress = [&err, tty, &finished, interrupt_after](
+                const std::string& resume, long interrupt_after, bool json, std::ostream& err) {
+  ProgressLine line(err, "shol", &err == &std::cerr && ProgressLine::wanted(json));
+  long finished = 0;     // progress() is serialized by run_shol
+  std::string envelope;  // what the passes so far found
+  const analysis::ProgressCallback progress = [&line, &finished, &envelope, interrupt_after](
                                                   int done, int total, const std::string& pass) {
-    if (tty) {
-      err << "\rbladesail shol: " << pass << ": " << done << "/" << total << " transients"
-          << (done == total ? "\n" : "") << std::flush;
-    }
-    if (++finished == interrupt_after) std::raise(SIGINT);
+    ++finished;
+    line.update(pass + ": " + std::to_string(done) + "/" + std::to_string(total) + " transients (" +
+                    std::to_string(finished) + " in all)" + envelope,
+                static_cast<double>(done) / total, done == total);
+    if (done == total) line.begin_phase();  // the next pass starts
+    if (finished == interrupt_after) std::raise(SIGINT);
+  };
+  const analysis::PassCallback on_pass = [&envelope](const analysis::SholResult& partial) {
+    envelope = envelope_so_far(partial);
   };
   const InterruptHandlers handlers;
   Sweep sweep;
-  sweep.result = run_recorded_sweep(p, record, out, resume, handlers.token(), progress);
+  sweep.result = run_recorded_sweep(p, record, out, resume, handlers.token(), progress, on_pass);
   if (sweep.result.interrupted) sweep.signal = handlers.signal();
   return sweep;
 }
@@ -183,7 +209,7 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
                << record_file.string() << "\n";
       }
       const std::string resume = resume_command("shol", o->file, out.string());
-      const Sweep sweep = run_sweep(p, record, out, resume, o->interrupt_after, io.err);
+      const Sweep sweep = run_sweep(p, record, out, resume, o->interrupt_after, o->json, io.err);
       const analysis::SholResult& r = sweep.result;
       write_shol_results(p, r, out, resume);
       const bool drawn = plot(p, r, overlays, out, io.err);

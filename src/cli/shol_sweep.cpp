@@ -53,14 +53,16 @@ void write_shol_results(const analysis::SholProblem& p, const analysis::SholResu
 analysis::SholResult run_recorded_sweep(analysis::SholProblem& p, optim::EvaluationRecorder& record,
                                         const fs::path& out, const std::string& resume,
                                         const std::atomic<bool>* cancel,
-                                        const analysis::ProgressCallback& progress) {
+                                        const analysis::ProgressCallback& progress,
+                                        const analysis::PassCallback& on_pass) {
   p.search.cancel = cancel;
   analysis::SholResult r;
   try {
     r = analysis::run_shol(
         p.search, p.criteria, recorded_evaluator(p, record),
-        [&p, &out, &resume](const analysis::SholResult& partial) {
+        [&p, &out, &resume, &on_pass](const analysis::SholResult& partial) {
           write_shol_results(p, partial, out, resume);
+          if (on_pass) on_pass(partial);
         },
         progress);
   } catch (...) {

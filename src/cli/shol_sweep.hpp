@@ -30,11 +30,13 @@ void write_shol_results(const analysis::SholProblem& p, const analysis::SholResu
                         const std::filesystem::path& out, const std::string& resume);
 
 /// Runs the sweep of `p` through `record`, writing the results after every
-/// pass; stops (interrupted result) once `cancel` (may be null) is true.
+/// pass (then calling `on_pass`, if set, with them); stops (interrupted
+/// result) once `cancel` (may be null) is true.
 analysis::SholResult run_recorded_sweep(analysis::SholProblem& p, optim::EvaluationRecorder& record,
                                         const std::filesystem::path& out, const std::string& resume,
                                         const std::atomic<bool>* cancel,
-                                        const analysis::ProgressCallback& progress);
+                                        const analysis::ProgressCallback& progress,
+                                        const analysis::PassCallback& on_pass = {});
 
 /// Lists the failed transients on err (the first 20; all are in shol.json),
 /// each line prefixed by `prefix` ("bladesail shol: ").

@@ -25,11 +25,9 @@
 // failure, no feasible design); 2: bad input (an invalid design point
 // included). The hidden --interrupt-after N raises SIGINT after N finished
 // case evaluations (a test hook).
-#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
-#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -42,8 +40,8 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "cli/long_run.hpp"
-#include "report/gnuplot.hpp"
 #include "cli/pareto_shol.hpp"
+#include "cli/progress_line.hpp"
 #include "core/content_hash.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
@@ -51,6 +49,7 @@
 #include "core/version.hpp"
 #include "optim/solve.hpp"
 #include "optim/study_outputs.hpp"
+#include "report/gnuplot.hpp"
 
 namespace bladesail::cli {
 
@@ -99,23 +98,18 @@ void check_definition(const optim::Study& study, const Options& o, std::ostream&
   write_file_atomic(file, ours.dump(1) + "\n");
 }
 
-/// The progress line on a terminal: design points, case evaluations, best, elapsed, ETA.
-std::function<void(const optim::StudyProgress&)> progress_line(std::ostream& err, bool tty,
+/// The progress line on a terminal (design points, case evaluations, best,
+/// elapsed, time left within the budget) and the test hook's counter.
+std::function<void(const optim::StudyProgress&)> progress_line(ProgressLine& line,
                                                                long interrupt_after,
                                                                std::shared_ptr<long> finished) {
-  return [&err, tty, interrupt_after, finished](const optim::StudyProgress& p) {
-    if (tty) {
-      std::ostringstream line;
-      line << "\rbladesail study: design point " << p.points + 1 << "/" << p.max_points
-           << ", cases " << p.pairs_done << "/" << p.pairs << ", best "
-           << (p.best ? std::to_string(*p.best) : std::string("-")) << ", " << std::fixed
-           << std::setprecision(0) << p.elapsed_s << " s";
-      if (p.points > 0) {
-        const double per_point = p.elapsed_s / static_cast<double>(p.points);
-        line << ", at most " << per_point * static_cast<double>(p.max_points - p.points)
-             << " s left";
-      }
-      err << line.str() << "   " << std::flush;
+  return [&line, interrupt_after, finished](const optim::StudyProgress& p) {
+    if (line.enabled()) {
+      std::ostringstream text;
+      text << "design point " << p.points + 1 << "/" << p.max_points << ", cases " << p.pairs_done
+           << "/" << p.pairs << ", best " << (p.best ? std::to_string(*p.best) : std::string("-"));
+      const double batch = p.pairs ? static_cast<double>(p.pairs_done) / p.pairs : 0.0;
+      line.update(text.str(), (static_cast<double>(p.points) + batch) / p.max_points);
     }
     if (++*finished == interrupt_after) std::raise(SIGINT);
   };
@@ -136,23 +130,25 @@ int exit_code(const optim::StudySummary& s) {
 std::optional<ParetoSholOutcome> pareto_shol_phase(const optim::Study& study,
                                                    const optim::StudySummary& s, const Options& o,
                                                    const InterruptHandlers& h,
-                                                   const std::shared_ptr<long>& finished, bool tty,
-                                                   std::ostream& err) {
+                                                   const std::shared_ptr<long>& finished,
+                                                   ProgressLine& line, std::ostream& err) {
   if (!study.pareto_shol || !s.success() || !s.pareto || s.pareto->front.empty()) return {};
   ParetoSholOptions options;
   options.threads = o.threads;
   options.resume = resume_command("study", o.file, o.out);
   options.cancel = h.token();
   const long interrupt_after = o.interrupt_after;
-  options.progress = [&err, tty, interrupt_after, finished](const std::string& design, int done,
-                                                            int total, const std::string& pass) {
-    if (tty) {
-      err << "\rbladesail study: SHOL of " << design << ": " << pass << ": " << done << "/" << total
-          << " transients" << (done == total ? "\n" : "") << std::flush;
-    }
+  options.progress = [&line, interrupt_after, finished](const std::string& design, int done,
+                                                        int total, const std::string& pass) {
+    line.update("SHOL of " + design + ": " + pass + " pass, " + std::to_string(done) + "/" +
+                    std::to_string(total) + " transients",
+                static_cast<double>(done) / total, done == total);
+    if (done == total) line.begin_phase();  // the next pass starts
     if (++*finished == interrupt_after) std::raise(SIGINT);
   };
-  return run_pareto_shol(study, s, o.out, options, err);
+  std::optional<ParetoSholOutcome> outcome = run_pareto_shol(study, s, o.out, options, err);
+  line.clear();
+  return outcome;
 }
 
 void print_outcome(const optim::Study& study, const optim::StudySummary& s, const fs::path& out,
@@ -201,22 +197,22 @@ int run_study(const Options& o, const Streams& io) {
   options.threads = o.threads;
   options.record = record;
   options.cancel = handlers.token();
-  const bool tty = &io.err == &std::cerr && isatty(fileno(stderr)) && !o.json;
+  ProgressLine line(io.err, "study", &io.err == &std::cerr && ProgressLine::wanted(o.json));
   const auto finished = std::make_shared<long>(0);
-  if (tty || o.interrupt_after > 0)
-    options.progress = progress_line(io.err, tty, o.interrupt_after, finished);
+  if (line.enabled() || o.interrupt_after > 0)
+    options.progress = progress_line(line, o.interrupt_after, finished);
   const optim::StudySummary s = optim::solve(study, options);
-  if (tty) io.err << "\n";
+  line.clear();
   const bool interrupted = s.termination == optim::DriverTermination::kInterrupted;
   const std::string resume = resume_command("study", o.file, o.out);
   const std::string note = interrupted ? "INCOMPLETE: interrupted; resume with " + resume : "";
   optim::write_study_outputs(study, s, out, note);
-  const bool drawn = s.best &&
-                     report::draw_plot(out, "convergence.gp", "convergence.svg", "study", io.err) &&
-                     report::draw_plot(out, "cases.gp", "cases.svg", "study", io.err) &&
-                     (!s.pareto || report::draw_plot(out, "pareto.gp", "pareto.svg", "study", io.err));
+  const bool drawn =
+      s.best && report::draw_plot(out, "convergence.gp", "convergence.svg", "study", io.err) &&
+      report::draw_plot(out, "cases.gp", "cases.svg", "study", io.err) &&
+      (!s.pareto || report::draw_plot(out, "pareto.gp", "pareto.svg", "study", io.err));
   const std::optional<ParetoSholOutcome> shol =
-      pareto_shol_phase(study, s, o, handlers, finished, tty, io.err);
+      pareto_shol_phase(study, s, o, handlers, finished, line, io.err);
   if (o.json) {
     io.out << optim::optimum_json(study, s).dump(2) << "\n";
   } else {
