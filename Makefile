@@ -1,9 +1,10 @@
 # bladesail: the two newcomer commands and the developer chores.
 #   make demo   install what is missing, build, run the main job on the bundled data
 #   make test   install what is missing, build, run the whole test suite
-# Other targets: build, test-slow (the long example studies), regress (the regression studies
-# against their stored baselines, docs/regression.md), sanitize (ASan+UBSan test run),
-# fuzz / fuzz-ci (libFuzzer harnesses), docs, format, bench, deps, clean.
+# Other targets: build, test-slow (the long example studies), test-browser (the report in
+# headless Chromium), regress (the regression studies against their stored baselines,
+# docs/regression.md), sanitize (ASan+UBSan test run), fuzz / fuzz-ci (libFuzzer harnesses),
+# docs, format, bench, deps, clean.
 
 BUILD    ?= build/release
 ASAN     ?= build/asan
@@ -18,12 +19,15 @@ BIN       = $(BUILD)/bin/bladesail
 # Debian packages the build and the demo need (see cmake/Dependencies.cmake).
 PACKAGES = cmake make g++ pkg-config libeigen3-dev nlohmann-json3-dev libnlopt-cxx-dev \
            coinor-libipopt-dev libsuitesparse-dev libcli11-dev libsqlite3-dev libgtest-dev \
-           libbenchmark-dev gnuplot-nox libxxhash-dev libpagmo-dev
+           libbenchmark-dev gnuplot-nox libxxhash-dev libpagmo-dev zlib1g-dev
+
+# The browser test renders a report in headless Chromium (tests/browser).
+BROWSER_PACKAGES = chromium
 
 # The fuzz build needs clang with its libFuzzer runtime and OpenMP (tests/fuzz).
 FUZZ_PACKAGES = clang libclang-rt-dev libomp-dev
 
-.PHONY: demo test test-slow regress build configure deps fuzz-deps sanitize fuzz-build fuzz fuzz-ci docs format \
+.PHONY: demo test test-slow test-browser regress build configure deps fuzz-deps sanitize fuzz-build fuzz fuzz-ci docs format \
         bench clean
 
 # Installs whichever of $(1) is missing (apt-get update first, only when needed).
@@ -48,9 +52,15 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# Leaves out the labels `slow` and `regress` (the fast regression study runs: cli.regress_flap_damper_fast).
+# Leaves out the labels `slow`, `regress` (the fast regression study runs:
+# cli.regress_flap_damper_fast) and `browser` (make test-browser).
 test: build
-	cd $(BUILD) && ctest -LE 'slow|regress' --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest -LE 'slow|regress|browser' --output-on-failure -j $(JOBS)
+
+# The report rendered by headless Chromium (installed if missing; label `browser`).
+test-browser: build
+	$(call install_missing,$(BROWSER_PACKAGES))
+	cd $(BUILD) && ctest -L browser --output-on-failure
 
 # The long tests the default test command leaves out (label `slow`: the example studies).
 test-slow: build
@@ -100,7 +110,7 @@ sanitize: deps
 	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DBLADESAIL_SANITIZE=address,undefined
 	cmake --build $(ASAN) -j $(JOBS)
 	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest -LE 'slow|examples|regress' -E '$(ASAN_SKIP)' --output-on-failure -j $(JOBS)
+	  ctest -LE 'slow|examples|regress|browser' -E '$(ASAN_SKIP)' --output-on-failure -j $(JOBS)
 
 # libFuzzer harnesses (tests/fuzz, docs/validation/fuzzing.md): clang, coverage, ASan + UBSan,
 # assertions on (-O1 -g1 without NDEBUG); only the libraries the harnesses link are built.

@@ -6,7 +6,9 @@
 # studies/regression but the fast one (docs/regression.md), which the default
 # test command (`ctest -LE 'slow|regress'`) leaves out, and `root` for tests
 # that need root (they skip themselves otherwise, e.g. mounting a small tmpfs
-# to fill a disk).
+# to fill a disk), and `browser` for the report rendered by headless Chromium
+# (`make test-browser`, which installs it; the default test command leaves
+# it out).
 include(GoogleTest)
 
 function(bladesail_test_suite suite module)
@@ -27,7 +29,7 @@ function(bladesail_test_suite suite module)
   gtest_discover_tests(${target} PROPERTIES LABELS ${suite} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(suite unit verification slow examples root)
+foreach(suite unit verification slow examples root browser)
   file(GLOB modules RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${suite}
        ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*)
   foreach(module ${modules})
@@ -36,6 +38,13 @@ foreach(suite unit verification slow examples root)
     endif()
   endforeach()
 endforeach()
+
+# The browser suite (label `browser`, `make test-browser`) reads Chromium's
+# PNG screenshots back with zlib.
+if(TARGET browser_cli_tests)
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(browser_cli_tests PRIVATE ZLIB::ZLIB)
+endif()
 
 # The command-line suite also drives the real program (signals to a child).
 if(TARGET unit_cli_tests)
