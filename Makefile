@@ -46,8 +46,9 @@ deps:
 fuzz-deps: deps
 	$(call install_missing,$(FUZZ_PACKAGES))
 
+# The benchmarks are built by `make bench` only (no test runs them).
 configure: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBLADESAIL_BUILD_BENCHMARKS=OFF
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
@@ -135,7 +136,9 @@ docs: configure
 format:
 	find src optim tests -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
 
-bench: build
+bench: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBLADESAIL_BUILD_BENCHMARKS=ON
+	cmake --build $(BUILD) -j $(JOBS) --target bladesail_bench
 	$(BUILD)/tests/bladesail_bench
 
 clean:
