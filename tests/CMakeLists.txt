@@ -69,7 +69,7 @@ endfunction()
 bladesail_cli_exit(cli.validate_invalid_exits_2 2 validate ${bad}/bad_unknown_key.json)
 bladesail_cli_exit(cli.run_rotor_file_as_case_exits_2 2 run ${bad}/bad_unknown_key.json --out
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad)
-bladesail_cli_exit(cli.planned_command_exits_1 1 report whatever.json)
+bladesail_cli_exit(cli.report_not_an_output_folder_exits_2 2 report ${bad})
 bladesail_cli_exit(cli.study_missing_file_exits_2 2 study whatever.json --out ${CMAKE_CURRENT_BINARY_DIR}/cli_study_missing)
 # Regression of optimal settings (docs/regression.md): `bladesail regress` must
 # pass (exit 0) on the committed baselines. The fast one runs in every `make

@@ -31,7 +31,7 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
   add_shol_command(app, io, action);
   add_study_command(app, io, action);
   add_regress_command(app, io, action);
-  add_planned_commands(app, io, action);
+  add_report_command(app, io, action);
 
   // CLI11 wants argv without the program name, in reverse order.
   std::vector<std::string> reversed(args.rbegin(), args.rend());

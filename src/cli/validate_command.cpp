@@ -45,18 +45,6 @@ void add_validate_command(CLI::App& app, const Streams& io, Action& action) {
   });
 }
 
-void add_planned_commands(CLI::App& app, const Streams& io, Action& action) {
-  struct Planned {
-    const char* name;
-    const char* help;
-    const char* issue;
-  };
-  static constexpr Planned kPlanned[] = {
-      {"report", "HTML report with plots from any of the above", "a later issue"},
-  };
-  for (const Planned& p : kPlanned) add_planned_command(app, io, action, p.name, p.help, p.issue);
-}
-
 void add_planned_command(CLI::App& app, const Streams& io, Action& action, const char* name,
                          const char* help, const char* issue) {
   CLI::App* cmd = app.add_subcommand(name, std::string(help) + " [not built yet]");
