@@ -25,7 +25,7 @@ Row design_row(const json& d, std::size_t objectives, const std::vector<std::str
   for (std::size_t j = 0; j < objectives; ++j)
     row.push_back(json_number(d, "/objectives/" + std::to_string(j), 6));
   for (const std::string& v : variables) {
-    const json& vars = d.contains("variables") ? d["variables"] : json::object();
+    const json vars = d.value("variables", json::object());
     row.push_back(vars.contains(v) && vars[v].is_number() ? number_text(vars[v].get<double>(), 6)
                                                           : "-");
   }
@@ -38,7 +38,8 @@ void designs_table(Html& html, const json& p) {
   for (const json& o : objectives) header.push_back(o.is_string() ? o.get<std::string>() : o.dump());
   std::vector<std::string> variables;
   const json baseline = p.value("baseline", json::object());
-  for (const auto& [name, value] : baseline.value("variables", json::object()).items()) {
+  const json baseline_variables = baseline.value("variables", json::object());
+  for (const auto& [name, value] : baseline_variables.items()) {
     variables.push_back(name);
     header.push_back(name);
   }

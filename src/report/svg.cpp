@@ -53,7 +53,11 @@ std::string rewrite_tag(std::string_view tag, const std::string& prefix) {
     const std::string value(tag.substr(i + 2, value_end - i - 2));
     i = value_end + 1;
     if (name.size() > 2 && name.compare(0, 2, "on") == 0) continue;  // event handler
-    out += std::string(tag.substr(space, name_begin - space)) + name + "=" + quote +
+    // Inside HTML the namespaces are implied, and SVG 2's plain href
+    // replaces xlink:href: the inlined markup names no URL and no prefix.
+    if (name == "xmlns" || name.compare(0, 6, "xmlns:") == 0) continue;
+    out += std::string(tag.substr(space, name_begin - space)) +
+           (name == "xlink:href" ? std::string("href") : name) + "=" + quote +
            rewrite_value(name, value, prefix) + quote;
   }
   return out;

@@ -4,8 +4,10 @@
 // collide when several plots share one page, so every id and every reference
 // to one ("#id" in href and xlink:href, "url(#id)") gets a prefix of our own.
 // Script elements and event-handler attributes (gnuplot's "mouse" option
-// writes them) are dropped: the report runs no scripts. Everything else
-// (already XML-escaped by gnuplot) passes unchanged.
+// writes them) are dropped: the report runs no scripts. The namespace
+// declarations go too (HTML implies them) and xlink:href becomes SVG 2's
+// href, so the markup names no URL and parses as XML without prefixes.
+// Everything else (already XML-escaped by gnuplot) passes unchanged.
 #pragma once
 
 #include <string>
