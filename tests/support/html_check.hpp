@@ -1,6 +1,7 @@
 // Reading back the report's HTML in tests without a browser: a strict
 // well-formedness check (every element closed in order, "/>" for void
-// elements, quoted attributes, no stray '<' or '&'), the cells of the tables
+// elements, quoted attributes, no stray '<' or '&'; '>' is text, as in
+// XML), the cells of the tables
 // of a class, the attribute values of a name (href, id), and entity
 // decoding. The report writes XML-compatible HTML, so these suffice.
 #pragma once
@@ -38,7 +39,6 @@ inline std::string well_formed_error(const std::string& html) {
       i = semi + 1;
       continue;
     }
-    if (html[i] == '>') return "bare > at " + std::to_string(i);
     if (html[i] != '<') {
       ++i;
       continue;
