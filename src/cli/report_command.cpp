@@ -23,7 +23,8 @@ void add_report_command(CLI::App& app, const Streams& io, Action& action) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "report", "Self-contained HTML report with plots of any output folder of the above");
-  cmd->add_option("dir", o->dir, "Output folder of run, shol, study or regress, or a folder of them")
+  cmd->add_option("dir", o->dir,
+                  "Output folder of run, shol, study or regress, or a folder of them")
       ->required();
   cmd->add_option("--out", o->out, "Report file (default DIR/report.html)");
   cmd->callback([&io, &action, o] {

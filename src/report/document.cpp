@@ -62,8 +62,8 @@ const std::string& id_of(const std::vector<Entry>& entries, const Folder& f) {
 
 std::string folder_title(const Folder& f, const fs::path& root) {
   const fs::path rel = f.path.lexically_relative(root);
-  const std::string where = rel.empty() || rel == "." ? f.path.filename().string()
-                                                     : rel.generic_string();
+  const std::string where =
+      rel.empty() || rel == "." ? f.path.filename().string() : rel.generic_string();
   return kind_name(f.kind) + ": " + where;
 }
 

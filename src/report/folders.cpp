@@ -30,7 +30,7 @@ std::optional<FolderKind> recognize(const fs::path& dir) {
   std::error_code ec;
   const auto has = [&](const char* name) { return fs::is_regular_file(dir / name, ec); };
   if (has("regress.json")) return FolderKind::kRegress;
-  if (has("study_definition.json")) {
+  if (has("study_definition.json") || has("optimum.json")) {
     return has("pareto.json") ? FolderKind::kPareto : FolderKind::kStudy;
   }
   if (has("shol.json")) return FolderKind::kShol;

@@ -1,7 +1,8 @@
 // Recognizing bladesail output folders by the files in them: a run folder
 // holds metrics.json, a SHOL folder shol.json, a study folder
-// study_definition.json (a Pareto study also pareto.json), a regression
-// folder regress.json. A folder holding none of these is a collection when
+// study_definition.json or optimum.json (the study folders of `bladesail
+// regress --out` have no definition; a Pareto study also pareto.json), a
+// regression folder regress.json. A folder holding none of these is a collection when
 // folders below it (up to kMaxDepth levels, hidden folders skipped) are
 // recognized. A regression folder's study folders (DIR/<file stem>/) are its
 // children; the other kinds are leaves (a SHOL folder's per-design

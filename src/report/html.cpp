@@ -11,15 +11,16 @@ namespace bladesail::report {
 namespace {
 
 void write_attributes(std::string& out, const Attributes& attributes) {
-  for (const auto& [name, value] : attributes) out += " " + name + "=\"" + html_escape(value) + "\"";
+  for (const auto& [name, value] : attributes) out += ' ' + name + "=\"" + html_escape(value) + '"';
 }
 
 }  // namespace
 
 void Html::open(std::string_view tag, const Attributes& attributes) {
-  out_ += "<" + std::string(tag);
+  out_ += '<';
+  out_ += tag;
   write_attributes(out_, attributes);
-  out_ += ">";
+  out_ += '>';
   open_.emplace_back(tag);
 }
 
@@ -29,13 +30,16 @@ void Html::close(std::string_view tag) {
                            (open_.empty() ? std::string("nothing") : open_.back()) + ">");
   }
   open_.pop_back();
-  out_ += "</" + std::string(tag) + ">";
+  out_ += "</";
+  out_ += tag;
+  out_ += '>';
   // New lines between block elements keep the file readable and diffable.
   if (tag != "td" && tag != "th" && tag != "a" && tag != "span" && tag != "code") out_ += "\n";
 }
 
 void Html::empty(std::string_view tag, const Attributes& attributes) {
-  out_ += "<" + std::string(tag);
+  out_ += '<';
+  out_ += tag;
   write_attributes(out_, attributes);
   out_ += "/>\n";
 }
@@ -58,7 +62,8 @@ std::string Html::finish() const {
 namespace {
 
 void cell(Html& html, const char* tag, const Cell& c) {
-  html.element(tag, c.text, c.css_class.empty() ? Attributes{} : Attributes{{"class", c.css_class}});
+  html.element(tag, c.text,
+               c.css_class.empty() ? Attributes{} : Attributes{{"class", c.css_class}});
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ Row design_row(const json& d, std::size_t objectives, const std::vector<std::str
 void designs_table(Html& html, const json& p) {
   std::vector<std::string> header{"design", "role", "design point", "on front", "feasible"};
   const json objectives = p.value("objectives", json::array());
-  for (const json& o : objectives) header.push_back(o.is_string() ? o.get<std::string>() : o.dump());
+  for (const json& o : objectives)
+    header.push_back(o.is_string() ? o.get<std::string>() : o.dump());
   std::vector<std::string> variables;
   const json baseline = p.value("baseline", json::object());
   const json baseline_variables = baseline.value("variables", json::object());
@@ -59,16 +60,17 @@ void pareto_part(Html& html, SectionContext& ctx) {
   if (p.contains("reason")) html.element("p", json_text(p, "/reason"), {{"class", "fail reason"}});
   folder_plot(html, ctx, "pareto", "Pareto front (circle: knee, square: baseline).");
   if (p.contains("knee")) {
-    key_value_table(html, {{"Knee", json_text(p, "/knee/label") + " (design point " +
-                                        json_text(p, "/knee/design_point") + ", distance " +
-                                        json_number(p, "/knee/distance", 3) + ")"},
-                           {"Hypervolume", json_number(p, "/hypervolume/value", 6) +
-                                               " (reference " +
-                                               json_text(p, "/hypervolume/reference_from") + ")"},
-                           {"Candidates", json_text(p, "/candidates")}});
+    key_value_table(html,
+                    {{"Knee", json_text(p, "/knee/label") + " (design point " +
+                                  json_text(p, "/knee/design_point") + ", distance " +
+                                  json_number(p, "/knee/distance", 3) + ")"},
+                     {"Hypervolume", json_number(p, "/hypervolume/value", 6) + " (reference " +
+                                         json_text(p, "/hypervolume/reference_from") + ")"},
+                     {"Candidates", json_text(p, "/candidates")}});
   }
   designs_table(html, p);
-  folder_plot(html, ctx, "pareto_shol", "SHOL envelopes of the baseline, knee and extreme designs.");
+  folder_plot(html, ctx, "pareto_shol",
+              "SHOL envelopes of the baseline, knee and extreme designs.");
 }
 
 }  // namespace bladesail::report

@@ -67,8 +67,9 @@ void regress_section(Html& html, SectionContext& ctx) {
   html.open("ul", {{"class", "reasons"}});
   for (const json& e : regressions) {
     if (e.value("passed", true) || json_text(e, "/reason").empty()) continue;
-    html.element("li", "FAIL " + json_text(e, "/name") + " (" + json_text(e, "/file") +
-                           "): " + json_text(e, "/reason"),
+    html.element("li",
+                 "FAIL " + json_text(e, "/name") + " (" + json_text(e, "/file") +
+                     "): " + json_text(e, "/reason"),
                  {{"class", "fail"}});
   }
   html.close("ul");

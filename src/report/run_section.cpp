@@ -29,7 +29,8 @@ KeyValues inputs_summary(const json& completed) {
                  {"Radius (m)", json_number(rotor, "/hub/radius_m")}};
   const std::string omega = json_number(rotor, "/hub/rotor_speed_rad_per_s");
   if (omega != "-") {
-    const double rpm = rotor["hub"]["rotor_speed_rad_per_s"].get<double>() * 30.0 / std::numbers::pi;
+    const double rpm =
+        rotor["hub"]["rotor_speed_rad_per_s"].get<double>() * 30.0 / std::numbers::pi;
     rows.emplace_back("Rotor speed, 100 %NR", omega + " rad/s (" + number_text(rpm) + " rpm)");
   }
   rows.emplace_back("Wind", json_number(c, "/wind/speed_kt") + " kt from " +
@@ -62,12 +63,15 @@ void collect_metrics(const json& j, const std::string& label, std::vector<Row>& 
     rows.push_back({label, json_number(j, "/value", 6), location(j, "time_s"),
                     location(j, "rotor_speed_pct"), location(j, "azimuth_deg")});
   } else if (j.is_object()) {
-    for (const auto& [k, v] : j.items()) collect_metrics(v, label.empty() ? k : label + " / " + k, rows);
+    for (const auto& [k, v] : j.items())
+      collect_metrics(v, label.empty() ? k : label + " / " + k, rows);
   } else if (j.is_number()) {
     rows.push_back({label, number_text(j.get<double>(), 6)});
   } else if (j.is_array()) {
     std::string list;
-    for (const json& v : j) list += (list.empty() ? "" : ", ") + (v.is_number() ? number_text(v.get<double>()) : v.dump());
+    for (const json& v : j)
+      list +=
+          (list.empty() ? "" : ", ") + (v.is_number() ? number_text(v.get<double>()) : v.dump());
     rows.push_back({label, list});
   } else if (!j.is_null()) {
     rows.push_back({label, j.is_string() ? j.get<std::string>() : j.dump()});
@@ -120,8 +124,9 @@ void run_section(Html& html, SectionContext& ctx) {
   heading(html, ctx, "Run", m.value("case", std::string("(unnamed case)")));
   html.element("p", "Status: " + status, {{"class", status == "completed" ? "pass" : "fail"}});
   if (status != "completed") {
-    html.element("p", "Reason: " + json_text(m, "/failure/reason") + " (at t = " +
-                          json_number(m, "/failure/time_s") + " s)",
+    html.element("p",
+                 "Reason: " + json_text(m, "/failure/reason") +
+                     " (at t = " + json_number(m, "/failure/time_s") + " s)",
                  {{"class", "fail reason"}});
   }
   if (m.contains(json::json_pointer("/provenance/completed"))) {
@@ -135,7 +140,8 @@ void run_section(Html& html, SectionContext& ctx) {
   if (m.contains("warnings") && m["warnings"].is_array() && !m["warnings"].empty()) {
     html.element("h3", "Warnings");
     html.open("ul");
-    for (const json& w : m["warnings"]) html.element("li", w.is_string() ? w.get<std::string>() : w.dump());
+    for (const json& w : m["warnings"])
+      html.element("li", w.is_string() ? w.get<std::string>() : w.dump());
     html.close("ul");
   }
   if (m.contains("solver")) {

@@ -24,8 +24,9 @@ std::string unsafe_runs(const json& point) {
     if (run.value("safe", true)) continue;
     text += (text.empty() ? "" : "; ") + std::string("az ") +
             json_number(run, "/initial_azimuth_deg") + " deg, seed " + json_text(run, "/seed") +
-            ": " + (run.value("status", "") == "failed" ? "failed: " + json_text(run, "/failure")
-                                                        : json_text(run, "/governing"));
+            ": " +
+            (run.value("status", "") == "failed" ? "failed: " + json_text(run, "/failure")
+                                                 : json_text(run, "/governing"));
   }
   return text;
 }
@@ -49,13 +50,14 @@ void envelope_table(Html& html, const json& s) {
     rows.push_back({json_number(d, "/direction_deg"), json_number(d, "/limit_kt"),
                     json_number(d, "/first_unsafe_grid_kt"),
                     governing.empty() ? Cell("not finished", "fail") : Cell(governing),
-                    unsafe.is_null() ? Cell("none unsafe up to the maximum speed")
-                                     : Cell(json_number(unsafe, "/speed_kt") + " kt: " +
-                                            unsafe_runs(unsafe))});
+                    unsafe.is_null()
+                        ? Cell("none unsafe up to the maximum speed")
+                        : Cell(json_number(unsafe, "/speed_kt") + " kt: " + unsafe_runs(unsafe))});
   }
   html.element("h3", "Limit per direction");
-  table(html, {"direction (deg)", "limit (kt)", "first unsafe grid speed (kt)", "governing",
-               "governing case"},
+  table(html,
+        {"direction (deg)", "limit (kt)", "first unsafe grid speed (kt)", "governing",
+         "governing case"},
         rows, "envelope");
 }
 
@@ -64,11 +66,11 @@ void unsafe_tables(Html& html, const json& s) {
   for (const json& p : s.value("points", json::array())) {
     if (p.value("safe", true)) continue;
     unsafe.push_back({json_number(p, "/direction_deg"), json_number(p, "/speed_kt"),
-                      json_text(p, "/governing"), json_number(p, "/utilization"),
-                      unsafe_runs(p)});
+                      json_text(p, "/governing"), json_number(p, "/utilization"), unsafe_runs(p)});
   }
   html.element("h3", "Unsafe points");
-  if (unsafe.empty()) note(html, "No unsafe point.");
+  if (unsafe.empty())
+    note(html, "No unsafe point.");
   else
     table(html, {"direction (deg)", "speed (kt)", "governing", "utilization", "unsafe runs"},
           unsafe, "unsafe");
@@ -79,10 +81,22 @@ void unsafe_tables(Html& html, const json& s) {
                       Cell(json_text(f, "/reason"), "fail")});
   }
   html.element("h3", "Failed transients");
-  if (failed.empty()) note(html, "No transient failed.");
+  if (failed.empty())
+    note(html, "No transient failed.");
   else
     table(html, {"direction (deg)", "speed (kt)", "initial azimuth (deg)", "seed", "reason"},
           failed, "failures");
+}
+
+/// "max_down_tip_pct_R 18, max_flap_stop_impacts 2".
+std::string criteria_text(const json& s) {
+  std::string text;
+  const json criteria = s.value("criteria", json::object());
+  for (const auto& [name, limit] : criteria.items()) {
+    text += (text.empty() ? "" : ", ") + name + " " +
+            (limit.is_number() ? number_text(limit.get<double>(), 6) : limit.dump());
+  }
+  return text;
 }
 
 /// Whether the folder holds --compare overlays (shol_compare_K.csv).
@@ -103,13 +117,13 @@ void shol_section(Html& html, SectionContext& ctx) {
                               (s.value("interrupted", false) ? " (interrupted)" : "") +
                               ": the limits below are provisional.",
                {{"class", complete ? "pass" : "fail"}});
-  key_value_table(html, {{"Rotor", json_text(s, "/rotor")},
-                         {"SHOL file", json_text(s, "/file")},
-                         {"Criteria", json_text(s, "/criteria")},
-                         {"Failure policy", json_text(s, "/failure_policy")},
-                         {"Transients", json_text(s, "/statistics/transients") + " (" +
-                                            json_text(s, "/statistics/failed_transients") +
-                                            " failed)"}});
+  key_value_table(html,
+                  {{"Rotor", json_text(s, "/rotor")},
+                   {"SHOL file", json_text(s, "/file")},
+                   {"Criteria (limits)", criteria_text(s)},
+                   {"Failure policy", json_text(s, "/failure_policy")},
+                   {"Transients", json_text(s, "/statistics/transients") + " (" +
+                                      json_text(s, "/statistics/failed_transients") + " failed)"}});
   folder_plot(html, ctx, "shol",
               has_overlays(ctx.folder) ? "SHOL envelope with the envelopes compared (--compare)."
                                        : "SHOL envelope.");

@@ -35,8 +35,8 @@ bool at_bound(double value, double lower, double upper, double scale) {
 void variables_table(Html& html, const json& optimum, const json& definition) {
   std::vector<Row> rows;
   const bool have_best = optimum.contains("design_variables");
-  const json list = have_best ? optimum["design_variables"]
-                              : definition.value("design_variables", json::array());
+  const json list =
+      have_best ? optimum["design_variables"] : definition.value("design_variables", json::array());
   for (const json& v : list) {
     const std::string name = v.value("name", "");
     const json def = defined_variable(definition, name);
@@ -110,27 +110,30 @@ void outcome_lines(Html& html, const json& optimum) {
              {"Wall time (s)", json_number(e, "/wall_time_s")}});
   if (!optimum.contains("objective")) return;
   html.element("h3", "Objective");
-  key_value_table(html, {{"Objective", json_text(optimum, "/objective/aggregate") + " of " +
-                                           json_text(optimum, "/objective/metric")},
-                         {"Baseline", json_number(optimum, "/objective/baseline", 6)},
-                         {"Best design", json_number(optimum, "/objective/best", 6) +
-                                             " (design point " +
-                                             json_text(optimum, "/best/design_point") + ")"}});
+  key_value_table(html,
+                  {{"Objective", json_text(optimum, "/objective/aggregate") + " of " +
+                                     json_text(optimum, "/objective/metric")},
+                   {"Baseline", json_number(optimum, "/objective/baseline", 6)},
+                   {"Best design", json_number(optimum, "/objective/best", 6) + " (design point " +
+                                       json_text(optimum, "/best/design_point") + ")"}});
 }
 
 }  // namespace
 
 void study_section(Html& html, SectionContext& ctx) {
-  const json definition = read_json_file(ctx.folder / "study_definition.json").value(
-      "study", json::object());
-  heading(html, ctx, "Study", json_text(definition, "/name"));
   std::error_code ec;
+  const fs::path definition_file = ctx.folder / "study_definition.json";
+  const json definition = fs::is_regular_file(definition_file, ec)
+                              ? read_json_file(definition_file).value("study", json::object())
+                              : json::object();
   if (!fs::is_regular_file(ctx.folder / "optimum.json", ec)) {
+    heading(html, ctx, "Study", json_text(definition, "/name"));
     note(html, "No results yet: optimum.json is missing (the study has not written its outputs).");
     variables_table(html, json::object(), definition);
     return;
   }
   const json optimum = read_json_file(ctx.folder / "optimum.json");
+  heading(html, ctx, "Study", json_text(optimum, "/study"));
   outcome_lines(html, optimum);
   folder_plot(html, ctx, "convergence", "Convergence: objective of each design point.");
   folder_plot(html, ctx, "cases", "Baseline and best design per case.");
@@ -139,8 +142,8 @@ void study_section(Html& html, SectionContext& ctx) {
   constraints_table(html, optimum);
   if (fs::is_regular_file(ctx.folder / "pareto.json", ec)) pareto_part(html, ctx);
   file_links(html, ctx,
-             {"optimum.json", "optimum_rotor.json", "optimum_case.json", "history.csv",
-              "cases.csv", "summary.txt", "pareto.json", "pareto.csv", "study_definition.json"});
+             {"optimum.json", "optimum_rotor.json", "optimum_case.json", "history.csv", "cases.csv",
+              "summary.txt", "pareto.json", "pareto.csv", "study_definition.json"});
 }
 
 }  // namespace bladesail::report

@@ -8,7 +8,8 @@ namespace bladesail::report {
 namespace {
 
 bool is_name_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == ':' || c == '-' || c == '_' || c == '.';
+  return std::isalnum(static_cast<unsigned char>(c)) || c == ':' || c == '-' || c == '_' ||
+         c == '.';
 }
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -104,7 +105,7 @@ std::string inline_svg(std::string_view svg, const std::string& id_prefix) {
     }
     const std::string_view tag = svg.substr(lt, end - lt);
     out += tag[1] == '/' || tag[1] == '?' || tag[1] == '!' ? std::string(tag)
-                                                            : rewrite_tag(tag, id_prefix);
+                                                           : rewrite_tag(tag, id_prefix);
     i = end;
   }
   return out;

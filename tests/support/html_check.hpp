@@ -51,8 +51,10 @@ inline std::string well_formed_error(const std::string& html) {
     std::size_t end = i + 1;
     for (; end < html.size(); ++end) {
       if (quote) {
-        if (html[end] == quote) quote = 0;
-        else if (html[end] == '<') return "'<' in an attribute at " + std::to_string(end);
+        if (html[end] == quote)
+          quote = 0;
+        else if (html[end] == '<')
+          return "'<' in an attribute at " + std::to_string(end);
       } else if (html[end] == '"' || html[end] == '\'') {
         quote = html[end];
       } else if (html[end] == '>') {
@@ -100,9 +102,12 @@ inline std::string text_of(const std::string& fragment) {
   std::string out;
   bool in_tag = false;
   for (const char c : fragment) {
-    if (c == '<') in_tag = true;
-    else if (c == '>') in_tag = false;
-    else if (!in_tag) out += c;
+    if (c == '<')
+      in_tag = true;
+    else if (c == '>')
+      in_tag = false;
+    else if (!in_tag)
+      out += c;
   }
   return html_decode(out);
 }

@@ -30,8 +30,8 @@ class ReportCommandTest : public ::testing::Test {
   /// DIR/run, DIR/base (SHOL) and DIR/compared (SHOL --compare DIR/base), once.
   static void SetUpTestSuite() {
     // One folder per process: ctest runs each test in a process of its own.
-    dir_ = fs::temp_directory_path() /
-           ("bladesail_ReportCommandTest_" + std::to_string(::getpid()));
+    dir_ =
+        fs::temp_directory_path() / ("bladesail_ReportCommandTest_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "in");
     const fs::path c = testing::write_tiny_case(dir_, "case.json");

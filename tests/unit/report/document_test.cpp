@@ -107,9 +107,9 @@ TEST_F(DocumentTest, InputTextsAreEscapedAndNoScriptOrExternalReferenceExists) {
   EXPECT_NE(html.find("Run: " + escaped), std::string::npos);
   EXPECT_NE(html.find("SHOL: " + escaped), std::string::npos);
   EXPECT_NE(html.find("Study: " + escaped), std::string::npos);
-  EXPECT_NE(html.find("Newton diverged: " + escaped), std::string::npos);    // failure reason
-  EXPECT_NE(html.find(escaped + " a</td>"), std::string::npos);              // variable name
-  EXPECT_NE(html.find("objective moved: " + escaped), std::string::npos);    // regress reason
+  EXPECT_NE(html.find("Newton diverged: " + escaped), std::string::npos);  // failure reason
+  EXPECT_NE(html.find(escaped + " a</td>"), std::string::npos);            // variable name
+  EXPECT_NE(html.find("objective moved: " + escaped), std::string::npos);  // regress reason
 }
 
 TEST_F(DocumentTest, EveryLinkResolvesAndTheContentsLinkEverySection) {
@@ -167,8 +167,8 @@ TEST_F(DocumentTest, TheRegressTableHasOneRowPerQuantityWithItsVerdict) {
   const std::string html = report(dir_ / "in");
   const auto rows = table_rows(html, "regress");
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"one", "objective", "21.03", "21.03", "0.1",
-                                               "PASS"}));
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"one", "objective", "21.03", "21.03", "0.1", "PASS"}));
   EXPECT_EQ(rows[1][5], "PASS");
   EXPECT_EQ(rows[2], (std::vector<std::string>{"two", "objective", "10", "12", "0.1", "FAIL"}));
   EXPECT_NE(html.find("FAIL two (two.json): objective moved: two"), std::string::npos);
@@ -197,10 +197,10 @@ TEST_F(DocumentTest, TheRunShowsItsMetricsWithWhereTheyOccurAndItsInputs) {
   EXPECT_EQ(rotor[2], (std::vector<std::string>{"rotor_aero_torque_N_m / max", "3963.5", "25.7",
                                                 "99.8", "102.6"}));
   const auto blade = table_rows(html, "blade");
-  EXPECT_NE(std::find(blade.begin(), blade.end(),
-                      std::vector<std::string>{"max_down_tip_pct_R", "11.5", "4.1", "13.2",
-                                               "344.4"}),
-            blade.end());
+  EXPECT_NE(
+      std::find(blade.begin(), blade.end(),
+                std::vector<std::string>{"max_down_tip_pct_R", "11.5", "4.1", "13.2", "344.4"}),
+      blade.end());
   const auto inputs = table_rows(html, "keys");
   EXPECT_NE(std::find(inputs.begin(), inputs.end(),
                       std::vector<std::string>{"Wind", "40 kt from 300 deg"}),

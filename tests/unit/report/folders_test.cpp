@@ -55,6 +55,8 @@ TEST_F(FoldersTest, ACollectionHoldsItsFoldersInNameOrderDownToTheDepthLimit) {
 TEST_F(FoldersTest, ARegressionFolderHoldsItsStudies) {
   make_regress(dir_, "g");
   make_study(dir_ / "one", "one");
+  // regress --out writes a study's outputs without its definition
+  fs::remove(dir_ / "one" / "study_definition.json");
   const Folder f = scan_folder(dir_);
   EXPECT_EQ(f.kind, FolderKind::kRegress);
   ASSERT_EQ(f.children.size(), 1u);

@@ -42,8 +42,7 @@ TEST(HtmlWriter, TableRowsArePaddedToTheHeaderAndCellsEscaped) {
   Html h;
   table(h, {"a", "b", "c"}, {{Cell("x<y", "fail")}}, "t");
   const std::string out = h.finish();
-  EXPECT_NE(out.find("<td class=\"fail\">x&lt;y</td><td></td><td></td>"), std::string::npos)
-      << out;
+  EXPECT_NE(out.find("<td class=\"fail\">x&lt;y</td><td></td><td></td>"), std::string::npos) << out;
   EXPECT_EQ(well_formed_error(out), "");
 }
 
@@ -69,8 +68,8 @@ constexpr const char* kGnuplotSvg = R"svg(<?xml version="1.0" encoding="utf-8"  
 TEST(InlineSvg, PrologScriptsHandlersAndNamespacesGoIdsArePrefixed) {
   const std::string s = inline_svg(kGnuplotSvg, "s1p1-");
   EXPECT_EQ(s.rfind("<svg", 0), 0u) << s;
-  for (const char* gone : {"<?xml", "DOCTYPE", "<script", "alert", "onload", "onclick", "http:",
-                           "xmlns", "xlink:"}) {
+  for (const char* gone :
+       {"<?xml", "DOCTYPE", "<script", "alert", "onload", "onclick", "http:", "xmlns", "xlink:"}) {
     EXPECT_EQ(s.find(gone), std::string::npos) << gone << " in\n" << s;
   }
   EXPECT_NE(s.find("id=\"s1p1-gnuplot_canvas\""), std::string::npos) << s;
