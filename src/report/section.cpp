@@ -97,9 +97,19 @@ void figure(Html& html, SectionContext& ctx, const std::string& svg, const std::
             const std::string& caption, bool drawn) {
   ++ctx.state.plots;
   html.open("figure");
+  std::string markup;
   if (drawn) {
-    const InputFile file = read_input_file(ctx.files_dir / svg);
-    html.raw(inline_svg(file.bytes, ctx.id + "p" + std::to_string(ctx.state.plots) + "-"));
+    try {
+      const InputFile file = read_input_file(ctx.files_dir / svg);
+      markup = inline_svg(file.bytes, ctx.id + "p" + std::to_string(ctx.state.plots) + "-");
+    } catch (const std::exception& e) {  // unreadable or not an SVG: the note instead
+      ctx.state.err << "bladesail report: cannot inline " << (ctx.files_dir / svg).string() << ": "
+                    << e.what() << "\n";
+      drawn = false;
+    }
+  }
+  if (drawn) {
+    html.raw(markup);
   } else {
     ++ctx.state.not_drawn;
     note(html, "Plot not drawn (gnuplot missing or failed): run `gnuplot " + script + "` in " +
