@@ -135,7 +135,19 @@ void write_section(Html& html, ReportState& state, const Entry& e, const fs::pat
 
 fs::path default_report_file(const fs::path& dir) { return dir / "report.html"; }
 
-ReportOutcome write_report(const fs::path& dir, const fs::path& file, std::ostream& err) {
+namespace {
+
+/// `dir` absolute, normal and without a trailing separator ("." and "x/"
+/// name their folders in titles).
+fs::path folder_path(const fs::path& dir) {
+  fs::path p = fs::absolute(dir).lexically_normal();
+  return p.has_filename() || !p.has_parent_path() ? p : p.parent_path();
+}
+
+}  // namespace
+
+ReportOutcome write_report(const fs::path& input, const fs::path& file, std::ostream& err) {
+  const fs::path dir = folder_path(input);
   ReportOutcome outcome;
   outcome.file = file;
   const fs::path report_dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
@@ -158,7 +170,7 @@ ReportOutcome write_report(const fs::path& dir, const fs::path& file, std::ostre
   html.open("body");
   html.element("h1", "bladesail report: " + dir.string());
   html.element("p", std::string("Made by bladesail ") + program_version() + " from the folder " +
-                        fs::absolute(dir).lexically_normal().string() + ".");
+                        dir.string() + ".");
   if (entries.size() > 1) contents(html, tree, entries);
   for (const Entry& e : entries) write_section(html, state, e, outcome.files_dir, entries);
   html.close("body");

@@ -164,7 +164,8 @@ TEST_F(DocumentTest, TheParetoFrontTableHoldsEveryDesignAndTheBaseline) {
 
 TEST_F(DocumentTest, TheRegressTableHasOneRowPerQuantityWithItsVerdict) {
   make_regress(dir_ / "in", "two");
-  const std::string html = report(dir_ / "in");
+  const std::string html = report(dir_ / "in" / "");  // a trailing '/' still names the folder
+  EXPECT_NE(html.find("<h2>Regression: in</h2>"), std::string::npos);
   const auto rows = table_rows(html, "regress");
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0],
@@ -235,6 +236,26 @@ TEST_F(DocumentTest, WithoutGnuplotTheReportIsWrittenWithANoteWhereEachPlotWould
   EXPECT_TRUE(fs::exists(r.files_dir / "s1_study" / "cases.gp"));
   EXPECT_TRUE(fs::exists(r.files_dir / "s1_study" / "cases.csv"));
   EXPECT_EQ(well_formed_error(html), "");
+}
+
+TEST_F(DocumentTest, AScriptIsCopiedWithTheDataItNamesInsideItsFolderOnly) {
+  make_study(dir_ / "in", "s", true);
+  write_text(dir_ / "in" / "pareto_shol" / "knee" / "shol_envelope.csv", "0,1\n");
+  write_text(dir_ / "outside.csv", "0,1\n");
+  write_text(dir_ / "in" / "pareto_shol.gp",
+             "# 'commented.csv'\nset output 'pareto_shol.svg'\n"
+             "plot 'pareto_shol/knee/shol_envelope.csv' using 1:2 title 'it''s', \\\n"
+             "     '../outside.csv' using 1:2, '/etc/hostname.csv' using 1:2\n");
+  ReportOutcome r;
+  {
+    const ScopedPath no_gnuplot((dir_ / "no_programs_here").string());
+    (void)report(dir_ / "in", &r);
+  }
+  const fs::path copy = r.files_dir / "s1_pareto";
+  EXPECT_TRUE(fs::exists(copy / "pareto_shol.gp"));
+  EXPECT_TRUE(fs::exists(copy / "pareto_shol" / "knee" / "shol_envelope.csv"));
+  EXPECT_FALSE(fs::exists(r.files_dir / "outside.csv"));
+  EXPECT_EQ(r.not_drawn, 1);
 }
 
 TEST_F(DocumentTest, WithGnuplotAFolderPlotIsRedrawnBesideTheReportAndInlined) {
