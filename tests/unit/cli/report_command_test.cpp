@@ -67,6 +67,9 @@ TEST_F(ReportCommandTest, AFolderOfFoldersWrittenElsewhereHasEveryLinkResolving)
   ASSERT_EQ(r.code, kExitOk) << r.err;
   const std::string html = read_text(file);
   EXPECT_EQ(well_formed_error(html), "");
+  // gnuplot's own SVGs inlined: still no URL, no script.
+  EXPECT_EQ(html.find("http:"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
   for (const std::string& href : attribute_values(html, "href")) {
     if (href[0] != '#') {
       EXPECT_TRUE(fs::exists(file.parent_path() / href)) << href;
