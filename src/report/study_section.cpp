@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/json_file.hpp"
+#include "report/csv_text.hpp"
 #include "report/section.hpp"
 
 namespace bladesail::report {
@@ -118,6 +119,28 @@ void outcome_lines(Html& html, const json& optimum) {
                                        json_text(optimum, "/best/design_point") + ")"}});
 }
 
+/// The design points of history.csv that did not complete, with their reasons.
+void failed_points(Html& html, const fs::path& history) {
+  std::error_code ec;
+  if (!fs::is_regular_file(history, ec)) return;
+  const TextTable t = read_csv_text(history);
+  const std::size_t point = t.column("design_point"), status = t.column("status"),
+                    failure = t.column("failure");
+  if (status == t.columns.size()) return;
+  std::vector<Row> rows;
+  for (const std::vector<std::string>& r : t.rows) {
+    if (r[status] == "ok") continue;
+    rows.push_back({point < r.size() ? r[point] : "", Cell(r[status], "fail"),
+                    failure < r.size() ? r[failure] : ""});
+  }
+  html.element("h3", "Design points that did not complete");
+  if (rows.empty()) {
+    note(html, "Every design point completed.");
+  } else {
+    table(html, {"design point", "status", "reason"}, rows, "failed-points");
+  }
+}
+
 }  // namespace
 
 void study_section(Html& html, SectionContext& ctx) {
@@ -140,6 +163,7 @@ void study_section(Html& html, SectionContext& ctx) {
   if (optimum.contains("objective")) cases_table(html, optimum);
   variables_table(html, optimum, definition);
   constraints_table(html, optimum);
+  failed_points(html, ctx.folder / "history.csv");
   if (fs::is_regular_file(ctx.folder / "pareto.json", ec)) pareto_part(html, ctx);
   file_links(html, ctx,
              {"optimum.json", "optimum_rotor.json", "optimum_case.json", "history.csv", "cases.csv",

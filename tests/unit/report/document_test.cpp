@@ -149,6 +149,9 @@ TEST_F(DocumentTest, TheStudyListsEveryVariableWithItsBoundsAndTheOneAtABound) {
   const auto constraints = table_rows(read_text(dir_ / "out" / "r.html"), "constraints");
   ASSERT_EQ(constraints.size(), 1u);
   EXPECT_EQ(constraints[0].back(), "inactive");
+  const auto failed = table_rows(read_text(dir_ / "out" / "r.html"), "failed-points");
+  ASSERT_EQ(failed.size(), 1u);
+  EXPECT_EQ(failed[0], (std::vector<std::string>{"1", "failed", "s, \"x\"\nline 2"}));
 }
 
 TEST_F(DocumentTest, TheParetoFrontTableHoldsEveryDesignAndTheBaseline) {

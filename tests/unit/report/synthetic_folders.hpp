@@ -165,6 +165,13 @@ inline void make_study(const fs::path& dir, const std::string& name, bool pareto
                                {"weight", 2},
                                {"baseline", {{"status", "failed"}, {"failure", name}}},
                                {"best", values(15.0)}}})}});
+  // csv_field() quoting: a reason holding a comma, a quote and a new line.
+  std::string reason = name + ", \"x\"\nline 2";
+  std::string quoted = "\"";
+  for (const char c : reason) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  write_text(dir / "history.csv",
+             "design_point,status,feasible,objective,failure\n0,ok,1,21.3,\n1,failed,0,," + quoted +
+                 "\"\n2,ok,1,18.2,\n");
   if (!pareto) return;
   auto design = [&](const std::string& label, double f1, double f2) {
     return json{{"label", label},
