@@ -80,6 +80,12 @@ Node make_case_schema() {
                           "static for an engagement, periodic otherwise"),
           optional("solver", dynamics::solver_schema(), json::object()),
           optional("output", output_schema(), json::object()),
+          optional("tip_clearance_pct_R",
+                   number("Downward tip deflection at which the blade would reach the airframe "
+                          "(18 for the H-46 tunnel strike): the line drawn on the run's tip "
+                          "plots. Not a criterion (a SHOL's criteria are its own).")
+                       .positive(),
+                   18.0),
       }));
 }
 

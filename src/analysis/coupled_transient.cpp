@@ -139,7 +139,8 @@ struct Observation {
   Eigen::Vector3d swashplate = Eigen::Vector3d::Zero();
 };
 
-std::vector<std::string> history_columns(int blades, bool gimbal, bool controlled) {
+std::vector<std::string> history_columns(int blades, bool gimbal, bool controlled,
+                                         bool restraint) {
   std::vector<std::string> h{"time_s", "rotor_speed_pct", "azimuth_deg"};
   const char* names[] = {"tip_flap_pct_R",      "tip_lag_pct_R",          "tip_twist_deg",
                          "flap_hinge_deg",      "lag_hinge_deg",          "root_flap_moment_N_m",
@@ -158,11 +159,12 @@ std::vector<std::string> history_columns(int blades, bool gimbal, bool controlle
     h.insert(h.end(), {"swashplate_collective_deg", "swashplate_cyclic_cos_deg",
                        "swashplate_cyclic_sin_deg"});
   }
+  if (restraint) h.push_back("restraint_contact");
   return h;
 }
 
 std::vector<double> history_row(const Observation& o, const Case& c, double omega0, bool gimbal,
-                                bool controlled) {
+                                bool controlled, bool restraint) {
   const operation::RotorSpeedSample rs = c.operation.profile.at(o.t, omega0);
   const double psi = c.operation.initial_azimuth_rad + rs.azimuth_rad;
   std::vector<double> row{o.t, 100.0 * rs.fraction, std::fmod(psi * units::kRadToDeg, 360.0)};
@@ -181,6 +183,7 @@ std::vector<double> history_row(const Observation& o, const Case& c, double omeg
   if (controlled) {
     for (int i = 0; i < 3; ++i) row.push_back(o.swashplate[i] * units::kRadToDeg);
   }
+  if (restraint) row.push_back(o.hub.restraint_contact);
   return row;
 }
 
@@ -216,7 +219,9 @@ Result simulate_coupled(const rotor::Rotor& rotor, const Case& c, const SolverOp
   const int blades = system.blades();
   r.blades.resize(static_cast<std::size_t>(blades));
   r.hub.emplace();
-  r.history.columns = history_columns(blades, gimbal, controller != nullptr);
+  // The restraint is the coupled system's one event.
+  const bool controlled = controller != nullptr, restraint = system.event_count() > 0;
+  r.history.columns = history_columns(blades, gimbal, controlled, restraint);
   const double dt_out = 1.0 / c.history_rate_hz;
   Observation previous;
   auto observe = [&](const dynamics::MotionState& st) {
@@ -243,10 +248,10 @@ Result simulate_coupled(const rotor::Rotor& rotor, const Case& c, const SolverOp
     if (next <= st.t + 1e-9) {
       now.torque = system.aero_torque_at(st);
       // Rows at the exact output instants, interpolated between step ends.
-      const std::vector<double> end = history_row(now, c, omega0, gimbal, controller != nullptr);
+      const std::vector<double> end = history_row(now, c, omega0, gimbal, controlled, restraint);
       const std::vector<double> start =
           previous.blades.empty() ? end
-                                  : history_row(previous, c, omega0, gimbal, controller != nullptr);
+                                  : history_row(previous, c, omega0, gimbal, controlled, restraint);
       while (dt_out * static_cast<double>(r.history.rows.size()) <= st.t + 1e-9) {
         const double t_out = dt_out * static_cast<double>(r.history.rows.size());
         const double span = st.t - previous.t;
@@ -254,6 +259,9 @@ Result simulate_coupled(const rotor::Rotor& rotor, const Case& c, const SolverOp
         std::vector<double> a = start;
         for (std::size_t i = 3; i < a.size(); ++i) a[i] += w * (end[i] - a[i]);
         a[3 + 8 * blades] = now.torque;  // The step end's, as the blade solver's history.
+        // The contact is the step start's inside the step, the end's at its
+        // end: the driver ends a step at each contact change (event location).
+        if (restraint) a.back() = w >= 1.0 ? end.back() : start.back();
         const operation::RotorSpeedSample ro = c.operation.profile.at(t_out, omega0);
         a[0] = t_out;
         a[1] = 100.0 * ro.fraction;

@@ -167,6 +167,7 @@ CaseInputs case_inputs_from_json(const json& doc, const std::filesystem::path& b
       environment::environment_spec_from_case(doc, base_dir, file.string(), readers.environment);
   build_environments(in.c, in.environment, environment::wind_from_json(doc["wind"]), rotor);
   in.c.history_rate_hz = doc["output"]["history_rate_hz"];
+  in.c.tip_clearance_pct_R = doc["tip_clearance_pct_R"];
   in.solver = validated_solver(doc, file.string());
   in.warnings = check_work(rotor, in.c, in.solver, doc["wind"]["speed_kt"].get<double>(), true,
                            file.string());
@@ -206,9 +207,12 @@ struct BladeRun {
   std::vector<ShaftSample> shaft;  ///< Torque-driven cases only.
   dynamics::DriverStats stats;
   StartSummary start;
+  bool flap_hinge = false, lag_hinge = false;  ///< The blade's root has these hinges.
 };
 
-/// a + w (b − a), field by field.
+/// a + w (b − a), field by field; the stop contact is a's inside the step and
+/// b's at its end: the driver ends a step at every contact change (event
+/// location), so the solver's discrete state is a's over the step's interior.
 dynamics::BladeSample interpolate(const dynamics::BladeSample& a, const dynamics::BladeSample& b,
                                   double w) {
   auto mix = [w](double x, double y) { return x + w * (y - x); };
@@ -220,7 +224,9 @@ dynamics::BladeSample interpolate(const dynamics::BladeSample& a, const dynamics
           mix(a.lag_hinge_deg, b.lag_hinge_deg),
           mix(a.root_flap_moment_N_m, b.root_flap_moment_N_m),
           mix(a.root_lag_moment_N_m, b.root_lag_moment_N_m),
-          mix(a.root_torsion_moment_N_m, b.root_torsion_moment_N_m)};
+          mix(a.root_torsion_moment_N_m, b.root_torsion_moment_N_m),
+          w >= 1.0 ? b.flap_stop_contact : a.flap_stop_contact,
+          w >= 1.0 ? b.lag_stop_contact : a.lag_stop_contact};
 }
 
 /// The structural model is linear in the hinge angles: a run whose hinges
@@ -282,6 +288,8 @@ BladeRun run_blade(const rotor::Rotor& rotor, const Case& c, const SolverOptions
                                2.0 * units::kPi * blade / rotor.hub.blades,
                                sections.unsteady.get()};
   BladeRun run;
+  run.flap_hinge = model.root_dofs().flap_hinge.has_value();
+  run.lag_hinge = model.root_dofs().lag_hinge.has_value();
   dynamics::MotionState s;
   try {
     s = initial_state(bc, c.initial, options, basis, run.start);
@@ -347,6 +355,12 @@ void merge_history(const std::vector<BladeRun>& runs, const Case& c, double omeg
     for (const char* n : names) h.columns.push_back(std::string(n) + "_" + std::to_string(b + 1));
   }
   h.columns.push_back("rotor_aero_torque_N_m");
+  // The stop contact after the torque: the columns before keep their places.
+  const bool flap_contact = runs.front().flap_hinge, lag_contact = runs.front().lag_hinge;
+  for (std::size_t b = 0; b < runs.size(); ++b) {
+    if (flap_contact) h.columns.push_back("flap_stop_contact_" + std::to_string(b + 1));
+    if (lag_contact) h.columns.push_back("lag_stop_contact_" + std::to_string(b + 1));
+  }
   std::size_t rows = runs.front().rows.size();
   for (const auto& run : runs) rows = std::min(rows, run.rows.size());
   for (std::size_t k = 0; k < rows; ++k) {
@@ -363,6 +377,11 @@ void merge_history(const std::vector<BladeRun>& runs, const Case& c, double omeg
       torque += run.rows[k].torque_N_m;
     }
     row.push_back(torque);
+    for (const auto& run : runs) {
+      const dynamics::BladeSample& s = run.rows[k].sample;
+      if (flap_contact) row.push_back(s.flap_stop_contact);
+      if (lag_contact) row.push_back(s.lag_stop_contact);
+    }
     r.rotor_aero_torque_N_m.observe(torque, {t, 100.0 * rs.fraction, row[2]});
     h.rows.push_back(std::move(row));
   }

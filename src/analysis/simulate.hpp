@@ -66,6 +66,9 @@ struct Case {
   AeroModel aero = AeroModel::kQuasiSteady;
   std::shared_ptr<const aero::Airfoil> airfoil;  ///< The rotor blade's airfoil.
   double history_rate_hz = 50.0;
+  /// Downward tip deflection reaching the airframe (%R, positive): drawn on
+  /// the tip plots of a run, not a criterion.
+  double tip_clearance_pct_R = 18.0;
   InitialCondition initial;
   /// Feedback control of a gimballed rotor's tilt (the case's "gimbal_control").
   std::optional<control::GimbalControlSpec> gimbal_control;

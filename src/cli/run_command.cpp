@@ -1,5 +1,7 @@
-// `bladesail run CASE.json --out DIR [--json]`: one transient; writes
-// DIR/metrics.json and DIR/history.csv and prints the headline metrics.
+// `bladesail run CASE.json --out DIR [--json] [--no-plots]`: one transient;
+// writes DIR/metrics.json and DIR/history.csv, the run plots (gnuplot
+// scripts, drawn as SVGs where gnuplot is installed; report/run_plots.hpp)
+// and prints the headline metrics. A failed run leaves no history and no plots.
 #include <filesystem>
 #include <ostream>
 
@@ -8,13 +10,30 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
+#include "report/run_plots.hpp"
 
 namespace bladesail::cli {
+
+namespace {
+
+/// ", plots: DIR/a.svg, ..." of the drawn plots, or their scripts if none was drawn.
+std::string plots_text(const std::vector<report::Plot>& plots, const std::string& dir) {
+  std::string out;
+  bool any_drawn = false;
+  for (const report::Plot& p : plots) any_drawn = any_drawn || p.drawn;
+  for (const report::Plot& p : plots) {
+    if (any_drawn && !p.drawn) continue;
+    out += (out.empty() ? "" : ", ") + dir + "/" + p.stem + (any_drawn ? ".svg" : ".gp");
+  }
+  return out.empty() ? out : (any_drawn ? ", plots: " : ", plot scripts: ") + out;
+}
+
+}  // namespace
 
 void add_run_command(CLI::App& app, const Streams& io, Action& action) {
   struct Options {
     std::string file, out;
-    bool json = false;
+    bool json = false, plots = true;
     int threads = 1;
   };
   auto o = std::make_shared<Options>();
@@ -23,6 +42,9 @@ void add_run_command(CLI::App& app, const Streams& io, Action& action) {
   cmd->add_option("case", o->file, "Case file (kind \"case\")")->required();
   cmd->add_option("--out", o->out, "Output folder (created if missing)")->required();
   cmd->add_flag("--json", o->json, "Print metrics.json on stdout");
+  cmd->add_flag("--plots,!--no-plots", o->plots,
+                "Write the time-history plots (gnuplot scripts; SVGs where gnuplot is "
+                "installed) into the output folder (default: on)");
   cmd->add_option("--threads", o->threads, "Blades integrated in parallel")
       ->check(CLI::Range(1, 64));
   cmd->callback([&io, &action, o] {
@@ -35,6 +57,7 @@ void add_run_command(CLI::App& app, const Streams& io, Action& action) {
       nlohmann::json metrics = r.metrics_json();
       metrics["case"] = lc.c.name;
       metrics["rotor"] = lc.rotor.name;
+      metrics["tip_clearance_pct_R"] = lc.c.tip_clearance_pct_R;
       metrics["warnings"] = lc.warnings;
       metrics["provenance"] = analysis::provenance_json(lc.provenance);
       const std::filesystem::path history = std::filesystem::path(o->out) / "history.csv";
@@ -46,11 +69,19 @@ void add_run_command(CLI::App& app, const Streams& io, Action& action) {
       if (!r.ok && !std::filesystem::remove(history, ec) && ec) {
         throw OutputError("cannot remove the stale " + history.string() + ": " + ec.message());
       }
+      // No plot of an earlier run stays beside these results.
+      std::vector<report::Plot> plots;
+      if (r.ok && o->plots) {
+        plots = report::write_run_plots(o->out, o->out, "run", io.err);
+      } else {
+        report::remove_run_plots(o->out);
+      }
       if (o->json) {
         io.out << metrics.dump(2) << "\n";
       } else {
         io.out << lc.c.name << "\n  " << r.one_line() << "\n  results: " << o->out
-               << "/metrics.json" << (r.ok ? ", " + o->out + "/history.csv" : "") << "\n";
+               << "/metrics.json" << (r.ok ? ", " + o->out + "/history.csv" : "")
+               << plots_text(plots, o->out) << "\n";
       }
       if (!r.ok) io.err << "bladesail run: " << r.failure << "\n";
       return r.ok ? kExitOk : kExitFailed;

@@ -1,11 +1,11 @@
 // `bladesail shol SHOL.json --out DIR [--json] [--threads N] [--compare DIR...]
-// [--resume]`: the ship/helicopter operating limit envelope. Writes
+// [--resume] [--no-plots]`: the ship/helicopter operating limit envelope. Writes
 // DIR/shol.json, DIR/shol.csv, DIR/shol_envelope.csv, DIR/shol_points.csv
 // after every pass (finished work is never lost; each file replaced
 // atomically; marked incomplete until the sweep ends), then
 // DIR/shol_compare_K.csv (the --compare envelopes), DIR/shol.gp and
 // DIR/shol.svg (drawn by gnuplot from the script, which a user can edit and
-// re-run in DIR). Exit 1 when transients failed and the failure policy is
+// re-run in DIR; --no-plots writes the script but does not draw). Exit 1 when transients failed and the failure policy is
 // "fail" (the default).
 //
 // Every finished transient is recorded in DIR/shol.sqlite (optim/recorder.hpp)
@@ -71,9 +71,9 @@ void remove_stale_plot(const fs::path& out) {
   remove_stale_files(stale);
 }
 
-/// Writes the overlays and DIR/shol.gp, then draws DIR/shol.svg.
+/// Writes the overlays and DIR/shol.gp, then draws DIR/shol.svg if `draw`.
 bool plot(const analysis::SholProblem& p, const analysis::SholResult& r,
-          const std::vector<analysis::PlotOverlay>& overlays, const fs::path& out,
+          const std::vector<analysis::PlotOverlay>& overlays, const fs::path& out, bool draw,
           std::ostream& err) {
   for (std::size_t k = 0; k < overlays.size(); ++k) {
     analysis::write_overlay_csv(overlays[k], out / analysis::overlay_file_name(k));
@@ -81,7 +81,7 @@ bool plot(const analysis::SholProblem& p, const analysis::SholResult& r,
   const std::string title = r.complete ? p.name : p.name + " (incomplete)";
   write_file_atomic(out / "shol.gp",
                     analysis::shol_gnuplot_script(title, p.search.max_speed_kt, overlays));
-  return report::draw_plot(out, "shol.gp", "shol.svg", "shol", err);
+  return draw && report::draw_plot(out, "shol.gp", "shol.svg", "shol", err);
 }
 
 void print_summary(const analysis::SholProblem& p, const analysis::SholResult& r,
@@ -137,7 +137,7 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
     bool json = false;
     int threads = 1;
     std::vector<std::string> compare;
-    bool resume = false;
+    bool resume = false, plots = true;
     long interrupt_after = 0;
   };
   auto o = std::make_shared<Options>();
@@ -153,6 +153,8 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
   cmd->add_flag("--resume", o->resume,
                 "Continue an interrupted sweep in DIR: transients recorded in DIR/shol.sqlite "
                 "are reused, the rest computed");
+  cmd->add_flag("--plots,!--no-plots", o->plots,
+                "Draw DIR/shol.svg with gnuplot (default: on; the script is written either way)");
   cmd->add_option("--interrupt-after", o->interrupt_after,
                   "Test hook: raise SIGINT after N finished transients")
       ->check(CLI::PositiveNumber)
@@ -186,7 +188,7 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action) {
       const Sweep sweep = run_sweep(p, record, out, resume, o->interrupt_after, io.err);
       const analysis::SholResult& r = sweep.result;
       write_shol_results(p, r, out, resume);
-      const bool drawn = plot(p, r, overlays, out, io.err);
+      const bool drawn = plot(p, r, overlays, out, o->plots, io.err);
       print_summary(p, r, out, drawn, o->json, io.out);
       report_shol_failures(r, "bladesail shol: ", io.err);
       if (r.interrupted) {

@@ -3,6 +3,9 @@
 // Conventions: tip flap deflection relative to the undeflected rotor plane,
 // including the hinge rotation, in %R, positive up; lag positive lead; angles
 // in degrees; root moments (N·m) conjugate to the curvatures (structure module).
+// Stop contact: the solver's own stop state at that instant (hub_elements.hpp:
+// an engaged stop whose clearance is negative, or a modal-swapping clamp),
+// -1 on the lower stop (droop, lag), +1 on the upper (flap, lead), 0 free.
 #pragma once
 
 namespace bladesail::dynamics {
@@ -17,6 +20,8 @@ struct BladeSample {
   double root_flap_moment_N_m = 0.0;
   double root_lag_moment_N_m = 0.0;
   double root_torsion_moment_N_m = 0.0;
+  int flap_stop_contact = 0;  ///< −1 droop stop, +1 flap (anti-flap) stop, 0 free.
+  int lag_stop_contact = 0;   ///< −1 lag stop, +1 lead stop, 0 free.
 };
 
 /// What is observed of the hub at one instant.
@@ -28,6 +33,8 @@ struct HubSample {
   /// Moment the hub transmits to the shaft through its spring, damper and
   /// restraint (magnitude, N·m).
   double hub_moment_N_m = 0.0;
+  /// 1 while the engaged restraint (teeter stop) is in contact (clearance < 0), else 0.
+  int restraint_contact = 0;
 };
 
 /// The impacts on one stop: arrivals after a real flight phase (hub_elements.hpp).

@@ -100,6 +100,15 @@ double HubElements::clearance(int i, const Eigen::VectorXd& q) const {
   return 1.0;
 }
 
+void HubElements::stop_contact(const Eigen::VectorXd& q, BladeSample& out) const {
+  for (int i = 0; i < stop_count(); ++i) {
+    if (clearance(i, q) >= 0.0) continue;  // A retracted stop's clearance is 1.
+    const StopId id = stop_id(i);
+    const int side = id == StopId::kDroop || id == StopId::kLag ? -1 : 1;
+    (is_flap_stop(id) ? out.flap_stop_contact : out.lag_stop_contact) = side;
+  }
+}
+
 void HubElements::count_impact(int i, const Eigen::VectorXd& v) {
   const StopId id = stop_id(i);
   const bool flap = is_flap_stop(id);
@@ -177,6 +186,7 @@ void HubElements::hinge_root_moments(double t, const Eigen::VectorXd& q, const E
                                      Eigen::VectorXd& f, BladeSample& out) const {
   const structure::RootDofs& root = case_.model.root_dofs();
   if (!root.flap_hinge && !root.lag_hinge) return;
+  stop_contact(q, out);
   const Instant at = hinge_instant_at(case_, t);
   for (const auto& dof : {root.flap_hinge, root.lag_hinge}) {
     if (dof) f[*dof] = 0.0;

@@ -73,11 +73,14 @@ class HubElements {
   /// are taken from the hinge elements rather than from the root element's
   /// curvature (which a hinged mode set, free at the hinge, cannot carry).
   BladeSample sample(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
-  /// The hinge part of that sample: sets the root flap and lag moments of
-  /// `out` from the hinge elements at (t, q, v), of which only the hinge
+  /// The hinge part of that sample: sets the root flap and lag moments and
+  /// the stop contact of `out` from the hinge elements at (t, q, v), of which only the hinge
   /// entries are read; `f` is scratch of q's size.
   void hinge_root_moments(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                           Eigen::VectorXd& f, BladeSample& out) const;
+  /// Sets out's flap_stop_contact and lag_stop_contact from the stops at q
+  /// (only its hinge entries are read): an engaged stop with clearance < 0.
+  void stop_contact(const Eigen::VectorXd& q, BladeSample& out) const;
   const StopImpacts& impacts() const { return impacts_; }
 
  private:

@@ -344,7 +344,11 @@ BladeSample ModalBladeSystem::sample(const MotionState& s) const {
   if (root.flap_hinge) out.flap_hinge_deg = q_[*root.flap_hinge] * units::kRadToDeg;
   if (root.lag_hinge) out.lag_hinge_deg = q_[*root.lag_hinge] * units::kRadToDeg;
   hub_.hinge_root_moments(s.t, q_, v_, f_, out);
-  if (clamped_) out.root_flap_moment_N_m = -reaction(s.t, s.q, s.v);  // The clamp's moment.
+  if (clamped_) {
+    out.root_flap_moment_N_m = -reaction(s.t, s.q, s.v);  // The clamp's moment.
+    // The clamped hinge sits exactly at the stop angle (clearance 0): in contact.
+    out.flap_stop_contact = hub_.stop_id(*clamped_) == StopId::kDroop ? -1 : 1;
+  }
   return out;
 }
 

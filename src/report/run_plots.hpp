@@ -30,4 +30,9 @@ std::vector<Plot> write_run_plots(const std::filesystem::path& run_dir,
                                   const std::filesystem::path& out_dir, const std::string& command,
                                   std::ostream& err);
 
+/// Removes from `dir` every script, SVG, extract and gnuplot log the run
+/// plots may have written (not history.csv): a failed run leaves no plots of
+/// an earlier one. OutputError naming a file that cannot be removed.
+void remove_run_plots(const std::filesystem::path& dir);
+
 }  // namespace bladesail::report

@@ -1,0 +1,109 @@
+// The stop-contact columns of the history (flap_stop_contact_k,
+// lag_stop_contact_k; restraint_contact of a coupled hub) against the hinge
+// angles and the stop angles: the stops are stiff springs, so a hinge is in
+// contact exactly when it penetrates an engaged stop (clearance < 0).
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "transient_fixtures.hpp"
+
+namespace bladesail {
+namespace {
+
+std::size_t column(const analysis::History& h, const std::string& name) {
+  const auto it = std::find(h.columns.begin(), h.columns.end(), name);
+  EXPECT_NE(it, h.columns.end()) << name;
+  return static_cast<std::size_t>(it - h.columns.begin());
+}
+
+/// Hinge angles within this of a stop angle are not compared: a row's
+/// contact is the solver's state over the step the row falls in (it changes
+/// only where the driver ends a step on the crossing, to 1e-6 s), while its
+/// angle is interpolated between the step's ends, so a row in the step's last
+/// microsecond before a crossing may sit that side of the stop by at most the
+/// hinge rate × 1e-6 s (below 1e-4 deg at the rates of an engagement).
+constexpr double kAngleToleranceDeg = 1e-3;
+
+struct Stop {
+  double angle_deg;
+  int side;  ///< −1 lower (droop, lag), +1 upper (flap, lead).
+};
+
+/// Compares a contact column with the hinge angle against the stops (engaged
+/// when `engaged(row)`): returns the rows compared.
+template <class Engaged>
+int compare(const analysis::History& h, const std::string& contact, const std::string& angle,
+            const Stop& lower, const Stop& upper, Engaged engaged) {
+  const std::size_t c = column(h, contact), a = column(h, angle);
+  int compared = 0;
+  for (std::size_t i = 0; i < h.rows.size(); ++i) {
+    const double beta = h.rows[i][a];
+    if (std::abs(beta - lower.angle_deg) < kAngleToleranceDeg ||
+        std::abs(beta - upper.angle_deg) < kAngleToleranceDeg || !engaged(i).has_value()) {
+      continue;
+    }
+    const bool on = *engaged(i);
+    const int expected = on && beta < lower.angle_deg ? lower.side
+                         : on && beta > upper.angle_deg ? upper.side
+                                                        : 0;
+    EXPECT_EQ(h.rows[i][c], expected) << contact << " at t = " << h.rows[i][0] << " s, " << angle
+                                      << " = " << beta;
+    ++compared;
+  }
+  return compared;
+}
+
+TEST(StopContact, TheH46EngagementIsOnAStopExactlyWhereItsHingePenetratesIt) {
+  // The bundled H-46 engagement to 14 s (past the flap stops' retraction at
+  // 50 %NR, about 11.6 s along the profile). H-46 stops (data/rotors/h46.json):
+  // droop −1°, flap +3° (retract above 50 %NR), lag −12°, lead +5° (fixed).
+  analysis::LoadedCase lc =
+      analysis::load_case(testing::kRoot / "studies/examples/h46_engage_linear.json");
+  lc.c.operation.duration_s = 14.0;
+  const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
+  ASSERT_TRUE(r.ok) << r.failure;
+  const analysis::History& h = r.history;
+  const std::size_t speed = column(h, "rotor_speed_pct");
+  // On a run-up the flap stops are engaged while Ω ≤ 50 %NR; the solver
+  // updates the engagement at each step's start, so rows within 0.5 %NR of
+  // the retraction speed are left out.
+  const auto flap_engaged = [&](std::size_t i) -> std::optional<bool> {
+    const double s = h.rows[i][speed];
+    if (std::abs(s - 50.0) < 0.5) return std::nullopt;
+    return s < 50.0;
+  };
+  const auto always = [](std::size_t) -> std::optional<bool> { return true; };
+  int droop_rows = 0, lifted_rows = 0;
+  for (int b = 1; b <= 3; ++b) {
+    const std::string k = std::to_string(b);
+    const int flap = compare(h, "flap_stop_contact_" + k, "flap_hinge_deg_" + k, {-1.0, -1},
+                             {3.0, 1}, flap_engaged);
+    const int lag = compare(h, "lag_stop_contact_" + k, "lag_hinge_deg_" + k, {-12.0, -1},
+                            {5.0, 1}, always);
+    // Nearly every row is compared (few sit within 1e-3 deg of a stop).
+    EXPECT_GT(flap, static_cast<int>(0.99 * h.rows.size()));
+    EXPECT_GT(lag, static_cast<int>(0.99 * h.rows.size()));
+    for (const auto& row : h.rows) {
+      const double c = row[column(h, "flap_stop_contact_" + k)];
+      droop_rows += c == -1.0;
+      lifted_rows += c == 0.0;
+    }
+    // At rest (static start) the blade lies on its droop stop, pressed into
+    // the stop spring by its weight.
+    EXPECT_EQ(h.rows.front()[column(h, "flap_stop_contact_" + k)], -1.0);
+    EXPECT_LT(h.rows.front()[column(h, "flap_hinge_deg_" + k)], -1.0);
+  }
+  // Both states occur: the blades rest on the droop stops and leave them.
+  EXPECT_GT(droop_rows, 0);
+  EXPECT_GT(lifted_rows, 0);
+  // The contact columns follow the torque, the earlier columns keep their places.
+  EXPECT_EQ(h.columns[3 + 8 * 3], "rotor_aero_torque_N_m");
+  EXPECT_EQ(h.columns[4 + 8 * 3], "flap_stop_contact_1");
+  EXPECT_EQ(h.columns[5 + 8 * 3], "lag_stop_contact_1");
+}
+
+}  // namespace
+}  // namespace bladesail
