@@ -73,8 +73,10 @@ demo: build
 	$(BIN) run studies/examples/h46_engage_torque.json --out $(RESULTS)/h46_engage_torque --threads $(JOBS)
 	$(BIN) run studies/examples/gimbal_engage_uncontrolled.json --out $(RESULTS)/gimbal_engage_uncontrolled
 	$(BIN) run studies/examples/gimbal_engage_lqr.json --out $(RESULTS)/gimbal_engage_lqr
+	@echo "H-46 engagement plots: $(RESULTS)/h46_engage_linear/tip_vs_time.svg, hinge_angles.svg, ..."
 	@echo "Gimballed rotor, gimbal tilt without and with the swashplate LQR:"
 	@echo "  $(RESULTS)/gimbal_engage_uncontrolled/metrics.json, $(RESULTS)/gimbal_engage_lqr/metrics.json (hub, control)"
+	@echo "  plots: $(RESULTS)/gimbal_engage_uncontrolled/hub_tilt.svg, $(RESULTS)/gimbal_engage_lqr/hub_tilt.svg"
 	$(BIN) shol studies/examples/shol_h46_benchmark.json --out $(RESULTS)/shol_h46_frigate --threads $(JOBS)
 	$(BIN) study studies/examples/study_spoiler.json --out $(RESULTS)/study_spoiler --threads $(JOBS)
 	$(BIN) study studies/examples/pareto_spoiler_torque.json --out $(RESULTS)/pareto_spoiler_torque \

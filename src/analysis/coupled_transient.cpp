@@ -139,8 +139,7 @@ struct Observation {
   Eigen::Vector3d swashplate = Eigen::Vector3d::Zero();
 };
 
-std::vector<std::string> history_columns(int blades, bool gimbal, bool controlled,
-                                         bool restraint) {
+std::vector<std::string> history_columns(int blades, bool gimbal, bool controlled, bool restraint) {
   std::vector<std::string> h{"time_s", "rotor_speed_pct", "azimuth_deg"};
   const char* names[] = {"tip_flap_pct_R",      "tip_lag_pct_R",          "tip_twist_deg",
                          "flap_hinge_deg",      "lag_hinge_deg",          "root_flap_moment_N_m",
@@ -183,7 +182,7 @@ std::vector<double> history_row(const Observation& o, const Case& c, double omeg
   if (controlled) {
     for (int i = 0; i < 3; ++i) row.push_back(o.swashplate[i] * units::kRadToDeg);
   }
-  if (restraint) row.push_back(o.hub.restraint_contact);
+  if (restraint) row.push_back(o.hub.restraint_clearance_deg);  // A contact flag once interpolated.
   return row;
 }
 
@@ -259,9 +258,9 @@ Result simulate_coupled(const rotor::Rotor& rotor, const Case& c, const SolverOp
         std::vector<double> a = start;
         for (std::size_t i = 3; i < a.size(); ++i) a[i] += w * (end[i] - a[i]);
         a[3 + 8 * blades] = now.torque;  // The step end's, as the blade solver's history.
-        // The contact is the step start's inside the step, the end's at its
-        // end: the driver ends a step at each contact change (event location).
-        if (restraint) a.back() = w >= 1.0 ? end.back() : start.back();
+        // The clearance interpolates as the tilt does: its sign is the contact
+        // at the row's tilt.
+        if (restraint) a.back() = a.back() < 0.0 ? 1.0 : 0.0;
         const operation::RotorSpeedSample ro = c.operation.profile.at(t_out, omega0);
         a[0] = t_out;
         a[1] = 100.0 * ro.fraction;

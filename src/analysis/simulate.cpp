@@ -210,9 +210,8 @@ struct BladeRun {
   bool flap_hinge = false, lag_hinge = false;  ///< The blade's root has these hinges.
 };
 
-/// a + w (b − a), field by field; the stop contact is a's inside the step and
-/// b's at its end: the driver ends a step at every contact change (event
-/// location), so the solver's discrete state is a's over the step's interior.
+/// a + w (b − a), field by field (the stop clearances too: linear in the
+/// hinge angles, they are the clearances at the interpolated angles).
 dynamics::BladeSample interpolate(const dynamics::BladeSample& a, const dynamics::BladeSample& b,
                                   double w) {
   auto mix = [w](double x, double y) { return x + w * (y - x); };
@@ -225,8 +224,10 @@ dynamics::BladeSample interpolate(const dynamics::BladeSample& a, const dynamics
           mix(a.root_flap_moment_N_m, b.root_flap_moment_N_m),
           mix(a.root_lag_moment_N_m, b.root_lag_moment_N_m),
           mix(a.root_torsion_moment_N_m, b.root_torsion_moment_N_m),
-          w >= 1.0 ? b.flap_stop_contact : a.flap_stop_contact,
-          w >= 1.0 ? b.lag_stop_contact : a.lag_stop_contact};
+          mix(a.droop_clearance_deg, b.droop_clearance_deg),
+          mix(a.flap_clearance_deg, b.flap_clearance_deg),
+          mix(a.lag_clearance_deg, b.lag_clearance_deg),
+          mix(a.lead_clearance_deg, b.lead_clearance_deg)};
 }
 
 /// The structural model is linear in the hinge angles: a run whose hinges
@@ -379,8 +380,8 @@ void merge_history(const std::vector<BladeRun>& runs, const Case& c, double omeg
     row.push_back(torque);
     for (const auto& run : runs) {
       const dynamics::BladeSample& s = run.rows[k].sample;
-      if (flap_contact) row.push_back(s.flap_stop_contact);
-      if (lag_contact) row.push_back(s.lag_stop_contact);
+      if (flap_contact) row.push_back(s.flap_stop_contact());
+      if (lag_contact) row.push_back(s.lag_stop_contact());
     }
     r.rotor_aero_torque_N_m.observe(torque, {t, 100.0 * rs.fraction, row[2]});
     h.rows.push_back(std::move(row));

@@ -5,8 +5,8 @@
 // atomically; marked incomplete until the sweep ends), then
 // DIR/shol_compare_K.csv (the --compare envelopes), DIR/shol.gp and
 // DIR/shol.svg (drawn by gnuplot from the script, which a user can edit and
-// re-run in DIR; --no-plots writes the script but does not draw). Exit 1 when transients failed and the failure policy is
-// "fail" (the default).
+// re-run in DIR; --no-plots writes the script but does not draw). Exit 1 when transients failed and
+// the failure policy is "fail" (the default).
 //
 // Every finished transient is recorded in DIR/shol.sqlite (optim/recorder.hpp)
 // as soon as it ends. SIGINT or SIGTERM stops the sweep: no new transient
@@ -33,12 +33,12 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "cli/long_run.hpp"
-#include "report/gnuplot.hpp"
 #include "cli/shol_sweep.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/process.hpp"
 #include "optim/recorder.hpp"
+#include "report/gnuplot.hpp"
 
 namespace bladesail::cli {
 

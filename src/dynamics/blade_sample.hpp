@@ -3,9 +3,11 @@
 // Conventions: tip flap deflection relative to the undeflected rotor plane,
 // including the hinge rotation, in %R, positive up; lag positive lead; angles
 // in degrees; root moments (N·m) conjugate to the curvatures (structure module).
-// Stop contact: the solver's own stop state at that instant (hub_elements.hpp:
-// an engaged stop whose clearance is negative, or a modal-swapping clamp),
-// -1 on the lower stop (droop, lag), +1 on the upper (flap, lead), 0 free.
+// Stop contact: the solver's own stop state (hub_elements.hpp: an engaged
+// stop whose clearance is negative, or a modal-swapping clamp), -1 on the
+// lower stop (droop, lag), +1 on the upper (flap, lead), 0 free. The sample
+// carries the clearances, which are linear in the hinge angles: interpolated
+// between two samples they are the clearances at the interpolated angles.
 #pragma once
 
 namespace bladesail::dynamics {
@@ -20,8 +22,22 @@ struct BladeSample {
   double root_flap_moment_N_m = 0.0;
   double root_lag_moment_N_m = 0.0;
   double root_torsion_moment_N_m = 0.0;
-  int flap_stop_contact = 0;  ///< −1 droop stop, +1 flap (anti-flap) stop, 0 free.
-  int lag_stop_contact = 0;   ///< −1 lag stop, +1 lead stop, 0 free.
+  /// Signed clearance of each stop (deg, negative in contact; kNoStop where
+  /// there is no stop or it is retracted).
+  double droop_clearance_deg = kNoStop, flap_clearance_deg = kNoStop;
+  double lag_clearance_deg = kNoStop, lead_clearance_deg = kNoStop;
+  static constexpr double kNoStop = 90.0;
+  /// A clamped hinge (modal swapping) sits at the stop angle: this clearance marks its contact.
+  static constexpr double kClampClearanceDeg = -1e-9;
+
+  /// −1 on the droop stop, +1 on the flap (anti-flap) stop, 0 free.
+  int flap_stop_contact() const {
+    return droop_clearance_deg < 0.0 ? -1 : flap_clearance_deg < 0.0 ? 1 : 0;
+  }
+  /// −1 on the lag stop, +1 on the lead stop, 0 free.
+  int lag_stop_contact() const {
+    return lag_clearance_deg < 0.0 ? -1 : lead_clearance_deg < 0.0 ? 1 : 0;
+  }
 };
 
 /// What is observed of the hub at one instant.
@@ -33,8 +49,9 @@ struct HubSample {
   /// Moment the hub transmits to the shaft through its spring, damper and
   /// restraint (magnitude, N·m).
   double hub_moment_N_m = 0.0;
-  /// 1 while the engaged restraint (teeter stop) is in contact (clearance < 0), else 0.
-  int restraint_contact = 0;
+  /// Clearance of the restraint (teeter stop): its angle − tilt_deg (deg,
+  /// negative in contact); BladeSample::kNoStop without one or retracted.
+  double restraint_clearance_deg = BladeSample::kNoStop;
 };
 
 /// The impacts on one stop: arrivals after a real flight phase (hub_elements.hpp).

@@ -456,7 +456,9 @@ HubSample CoupledRotorSystem::hub_sample(const MotionState& s) const {
   h.tilt_deg = g.norm() * units::kRadToDeg;
   h.tilt_rate_deg_per_s = g.norm() > 0.0 ? g.dot(gd) / g.norm() * units::kRadToDeg : 0.0;
   h.hub_moment_N_m = transmitted_moment(s.t, s.q, s.v).norm();
-  h.restraint_contact = restraint_clearance(s.q) < 0.0 ? 1 : 0;  // 1 if retracted or absent.
+  if (restraint_engaged()) {
+    h.restraint_clearance_deg = restraint_->angle_rad * units::kRadToDeg - h.tilt_deg;
+  }
   return h;
 }
 

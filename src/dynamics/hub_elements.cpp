@@ -102,10 +102,22 @@ double HubElements::clearance(int i, const Eigen::VectorXd& q) const {
 
 void HubElements::stop_contact(const Eigen::VectorXd& q, BladeSample& out) const {
   for (int i = 0; i < stop_count(); ++i) {
-    if (clearance(i, q) >= 0.0) continue;  // A retracted stop's clearance is 1.
-    const StopId id = stop_id(i);
-    const int side = id == StopId::kDroop || id == StopId::kLag ? -1 : 1;
-    (is_flap_stop(id) ? out.flap_stop_contact : out.lag_stop_contact) = side;
+    if (!engaged(stop_id(i))) continue;
+    const double g = clearance(i, q) * units::kRadToDeg;
+    switch (stop_id(i)) {
+      case StopId::kDroop:
+        out.droop_clearance_deg = g;
+        break;
+      case StopId::kFlap:
+        out.flap_clearance_deg = g;
+        break;
+      case StopId::kLag:
+        out.lag_clearance_deg = g;
+        break;
+      case StopId::kLead:
+        out.lead_clearance_deg = g;
+        break;
+    }
   }
 }
 

@@ -78,8 +78,8 @@ class HubElements {
   /// entries are read; `f` is scratch of q's size.
   void hinge_root_moments(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                           Eigen::VectorXd& f, BladeSample& out) const;
-  /// Sets out's flap_stop_contact and lag_stop_contact from the stops at q
-  /// (only its hinge entries are read): an engaged stop with clearance < 0.
+  /// Sets out's stop clearances (deg) from the stops at q (only its hinge
+  /// entries are read); absent and retracted stops keep kNoStop.
   void stop_contact(const Eigen::VectorXd& q, BladeSample& out) const;
   const StopImpacts& impacts() const { return impacts_; }
 

@@ -1,5 +1,6 @@
 #include "dynamics/modal_blade_system.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/units.hpp"
@@ -347,7 +348,9 @@ BladeSample ModalBladeSystem::sample(const MotionState& s) const {
   if (clamped_) {
     out.root_flap_moment_N_m = -reaction(s.t, s.q, s.v);  // The clamp's moment.
     // The clamped hinge sits exactly at the stop angle (clearance 0): in contact.
-    out.flap_stop_contact = hub_.stop_id(*clamped_) == StopId::kDroop ? -1 : 1;
+    double& g = hub_.stop_id(*clamped_) == StopId::kDroop ? out.droop_clearance_deg
+                                                          : out.flap_clearance_deg;
+    g = std::min(g, BladeSample::kClampClearanceDeg);
   }
   return out;
 }

@@ -83,9 +83,9 @@ void read_metrics(const fs::path& run_dir, Run& r) {
   r.metrics = read_json_file(run_dir / "metrics.json");
   const std::string status = text_at(r.metrics, "/status", r.metrics_file);
   if (status != "completed") {
-    throw InputError(r.metrics_file, "/status",
-                     "expected \"completed\" (a failed run has no history to plot), got \"" +
-                         status + "\"");
+    throw InputError(
+        r.metrics_file, "/status",
+        "expected \"completed\" (a failed run has no history to plot), got \"" + status + "\"");
   }
   r.case_name = text_at(r.metrics, "/case", r.metrics_file);
   r.rotor_name = text_at(r.metrics, "/rotor", r.metrics_file);
@@ -118,9 +118,9 @@ Run read_run(const fs::path& run_dir) {
   // Every column the plots always read, checked before anything is written.
   std::vector<std::string> required{"time_s", "rotor_speed_pct", "rotor_aero_torque_N_m"};
   for (int b = 1; b <= r.blades; ++b) {
-    for (const char* n : {"tip_flap_pct_R_", "flap_hinge_deg_", "lag_hinge_deg_",
-                          "root_flap_moment_N_m_", "root_lag_moment_N_m_",
-                          "root_torsion_moment_N_m_"}) {
+    for (const char* n :
+         {"tip_flap_pct_R_", "flap_hinge_deg_", "lag_hinge_deg_", "root_flap_moment_N_m_",
+          "root_lag_moment_N_m_", "root_torsion_moment_N_m_"}) {
       required.push_back(n + std::to_string(b));
     }
   }
@@ -179,9 +179,9 @@ std::string using_xy(const std::string& x, const std::string& y) {
 void blade_lines(std::ostream& g, const Run& r, const std::string& x, const std::string& name,
                  double scale = 1.0) {
   for (int b = 0; b < r.blades; ++b) {
-    const std::string y = scale == 1.0 ? blade_col(r, name, b)
-                                       : "(column(" + blade_col(r, name, b) + ") * " +
-                                             number(scale) + ")";
+    const std::string y = scale == 1.0
+                              ? blade_col(r, name, b)
+                              : "(column(" + blade_col(r, name, b) + ") * " + number(scale) + ")";
     g << (b == 0 ? "" : ", \\\n     ") << using_xy(x, y) << " with lines lw 1.5 lc rgb '"
       << color(b) << "' title " << gnuplot_quote("blade " + std::to_string(b + 1));
   }
@@ -189,7 +189,8 @@ void blade_lines(std::ostream& g, const Run& r, const std::string& x, const std:
 
 std::string tip_script(const Run& r, const std::string& stem, bool vs_speed) {
   std::ostringstream g;
-  preamble(g, stem, 900, 560, vs_speed ? "tip deflection vs rotor speed" : "tip deflection vs time");
+  preamble(g, stem, 900, 560,
+           vs_speed ? "tip deflection vs rotor speed" : "tip deflection vs time");
   const std::string x = vs_speed ? col(r, "rotor_speed_pct") : col(r, "time_s");
   g << "set xlabel " << gnuplot_quote(vs_speed ? "rotor speed (%NR)" : "time (s)") << "\n"
     << "set ylabel 'tip deflection (%R, positive up)'\n"
@@ -310,8 +311,7 @@ std::vector<Interval> contact_intervals(const std::vector<double>& t,
 /// `set object` rectangles shading the contact intervals of column `name`
 /// (per blade when `per_blade`), behind the curves in the blade's colour.
 /// Returns the intervals left out (beyond kMaxShaded).
-std::size_t shade_contacts(std::ostream& g, const Run& r, const std::string& name,
-                           bool per_blade) {
+std::size_t shade_contacts(std::ostream& g, const Run& r, const std::string& name, bool per_blade) {
   const std::vector<double>& t = r.history.column("time_s");
   std::size_t drawn = 0, left = 0;
   const int n = per_blade ? r.blades : 1;
@@ -322,8 +322,8 @@ std::size_t shade_contacts(std::ostream& g, const Run& r, const std::string& nam
         ++left;
         continue;
       }
-      g << "set object " << ++drawn << " rect from first " << number(iv.t0)
-        << ", graph 0 to first " << number(iv.t1) << ", graph 1 behind fc rgb '" << color(b)
+      g << "set object " << ++drawn << " rect from first " << number(iv.t0) << ", graph 0 to first "
+        << number(iv.t1) << ", graph 1 behind fc rgb '" << color(b)
         << "' fs transparent solid 0.15 noborder\n";
     }
   }
@@ -388,8 +388,9 @@ std::string hinge_script(const Run& r, const std::string& stem, const fs::path& 
   std::ostringstream g;
   preamble(g, stem, 900, flap && lag ? 820 : 480, "hinge angles vs time");
   g << "set multiplot layout " << (flap && lag ? 2 : 1) << ",1 title "
-    << title_expr(r, "hinge angles; dashed: stops where engaged; shaded: stop contact (blade "
-                     "colours)")
+    << title_expr(r,
+                  "hinge angles; dashed: stops where engaged; shaded: stop contact (blade "
+                  "colours)")
     << "\n";
   if (flap) {
     if (!lag) g << "set xlabel 'time (s)'\n";
@@ -425,21 +426,22 @@ void tilt_panel(std::ostream& g, const Run& r, const fs::path& out_dir, bool gim
     if (!gimbal) lines.push_back({"restraint_neg_deg", "", -a, e});
   }
   write_stop_extract(r, out_dir / kRestraint, lines);
-  const std::size_t left =
-      r.history.has_column("restraint_contact") ? shade_contacts(g, r, "restraint_contact", false)
-                                                : 0;
+  const std::size_t left = r.history.has_column("restraint_contact")
+                               ? shade_contacts(g, r, "restraint_contact", false)
+                               : 0;
   g << "set ylabel "
     << gnuplot_quote((gimbal ? "gimbal tilt (deg)" : "teeter angle (deg)") + shading_note(left))
     << "\nplot ";
   const std::string t = col(r, "time_s");
-  const std::pair<const char*, const char*> cols[] = {
-      {"gimbal_tilt_deg", "|tilt|"}, {"gimbal_tilt_cos_deg", "tilt cos"},
-      {"gimbal_tilt_sin_deg", "tilt sin"}, {"teeter_deg", "teeter angle"}};
+  const std::pair<const char*, const char*> cols[] = {{"gimbal_tilt_deg", "|tilt|"},
+                                                      {"gimbal_tilt_cos_deg", "tilt cos"},
+                                                      {"gimbal_tilt_sin_deg", "tilt sin"},
+                                                      {"teeter_deg", "teeter angle"}};
   int k = 0;
   for (const auto& [name, label] : cols) {
     if (!r.history.has_column(name)) continue;
-    g << (k == 0 ? "" : ", \\\n     ") << using_xy(t, col(r, name))
-      << " with lines lw 1.5 lc rgb '" << color(k) << "' title " << gnuplot_quote(label);
+    g << (k == 0 ? "" : ", \\\n     ") << using_xy(t, col(r, name)) << " with lines lw 1.5 lc rgb '"
+      << color(k) << "' title " << gnuplot_quote(label);
     ++k;
   }
   for (const StopLine& l : lines) {
@@ -452,10 +454,9 @@ void tilt_panel(std::ostream& g, const Run& r, const fs::path& out_dir, bool gim
 
 void swashplate_panel(std::ostream& g, const Run& r) {
   g << "set ylabel 'swashplate (deg)'\nplot ";
-  const std::pair<const char*, const char*> cols[] = {
-      {"swashplate_collective_deg", "collective"},
-      {"swashplate_cyclic_cos_deg", "cyclic cos"},
-      {"swashplate_cyclic_sin_deg", "cyclic sin"}};
+  const std::pair<const char*, const char*> cols[] = {{"swashplate_collective_deg", "collective"},
+                                                      {"swashplate_cyclic_cos_deg", "cyclic cos"},
+                                                      {"swashplate_cyclic_sin_deg", "cyclic sin"}};
   int k = 0;
   for (const auto& [name, label] : cols) {
     g << (k == 0 ? "" : ", \\\n     ") << using_xy(col(r, "time_s"), col(r, name))
@@ -493,9 +494,9 @@ struct Pending {
 };
 
 std::vector<Pending> plans(const Run& r, const fs::path& out_dir) {
-  const std::string clearance =
-      r.clearance_pct_R > 0.0 ? "; dashed: the tip clearance (-" + number(r.clearance_pct_R) + " %R)"
-                              : "";
+  const std::string clearance = r.clearance_pct_R > 0.0 ? "; dashed: the tip clearance (-" +
+                                                              number(r.clearance_pct_R) + " %R)"
+                                                        : "";
   std::vector<Pending> p{
       {"tip_vs_time", "Tip deflection of each blade against time (%R, positive up)" + clearance,
        [&r] { return tip_script(r, "tip_vs_time", false); }},
@@ -513,10 +514,9 @@ std::vector<Pending> plans(const Run& r, const fs::path& out_dir) {
   p.push_back({"root_moments", "Blade root flap, lag and torsion moments against time",
                [&r] { return moments_script(r, "root_moments"); }});
   p.push_back({"rotor_torque", "Rotor aerodynamic torque against time", [&r] {
-                 return single_script(
-                     r, "rotor_torque", "rotor aerodynamic torque against time",
-                     "aerodynamic torque (kN m, opposing rotation)",
-                     "(column(" + col(r, "rotor_aero_torque_N_m") + ") * 0.001)");
+                 return single_script(r, "rotor_torque", "rotor aerodynamic torque against time",
+                                      "aerodynamic torque (kN m, opposing rotation)",
+                                      "(column(" + col(r, "rotor_aero_torque_N_m") + ") * 0.001)");
                }});
   if (r.history.has_column("gimbal_tilt_deg") || r.history.has_column("teeter_deg")) {
     p.push_back({"hub_tilt", "Hub tilt against time; dashed: the restraint; shaded: its contact",
@@ -546,7 +546,8 @@ bool gnuplot_found(const fs::path& dir) {
 void remove_run_plots(const fs::path& dir) {
   std::vector<fs::path> files{dir / kStops, dir / kRestraint};
   for (const char* stem : kStems) {
-    for (const char* tail : {".gp", ".svg", "_gnuplot.log"}) files.push_back(dir / (stem + std::string(tail)));
+    for (const char* tail : {".gp", ".svg", "_gnuplot.log"})
+      files.push_back(dir / (stem + std::string(tail)));
   }
   remove_files(files);
 }

@@ -55,7 +55,9 @@ class DiskFullTest : public ::testing::Test {
 TEST_F(DiskFullTest, AWriteToAFullDiskExitsOneAndLeavesThePreviousResults) {
   const fs::path out = dir_ / "disk" / "out";
   const fs::path first = testing::write_tiny_case(dir_, "first.json", {{"name", "first"}});
-  const testing::CliResult ok = testing::run_cli({"run", first.string(), "--out", out.string()});
+  // --no-plots: the folder then holds the two results only.
+  const testing::CliResult ok =
+      testing::run_cli({"run", first.string(), "--out", out.string(), "--no-plots"});
   ASSERT_EQ(ok.code, kExitOk) << ok.err;
   const std::string metrics = read_text(out / "metrics.json");
   const std::string history = read_text(out / "history.csv");
@@ -63,7 +65,8 @@ TEST_F(DiskFullTest, AWriteToAFullDiskExitsOneAndLeavesThePreviousResults) {
 
   fill_disk();
   const fs::path second = testing::write_tiny_case(dir_, "second.json", {{"name", "second"}});
-  const testing::CliResult full = testing::run_cli({"run", second.string(), "--out", out.string()});
+  const testing::CliResult full =
+      testing::run_cli({"run", second.string(), "--out", out.string(), "--no-plots"});
   EXPECT_EQ(full.code, kExitFailed) << full.err;
   EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
   EXPECT_NE(full.err.find(out.string()), std::string::npos) << full.err;

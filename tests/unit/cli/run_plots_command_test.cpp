@@ -27,8 +27,8 @@ using testing::run_cli;
 bool have_gnuplot() { return run_process({"gnuplot", {"--version"}, {}, {}, {}}).succeeded(); }
 
 /// The plots of the tiny case (one articulated blade, no coupled hub).
-const std::vector<std::string> kStems{"tip_vs_time",  "tip_vs_speed", "hinge_angles",
-                                      "rotor_speed",  "root_moments", "rotor_torque"};
+const std::vector<std::string> kStems{"tip_vs_time", "tip_vs_speed", "hinge_angles",
+                                      "rotor_speed", "root_moments", "rotor_torque"};
 
 /// Sets an environment variable for the scope of the object.
 class ScopedEnv {
@@ -104,9 +104,10 @@ TEST_F(RunPlotsCommand, WithoutGnuplotOneNoteTheScriptsKeptAndExitZero) {
     r = run_cli({"run", c, "--out", out.string()});
   }
   EXPECT_EQ(r.code, kExitOk) << r.err;
-  EXPECT_EQ(r.err, "bladesail run: gnuplot not found: the plots are not drawn; install "
-                   "gnuplot-nox, then run `gnuplot NAME.gp` in " +
-                       out.string() + "\n");
+  EXPECT_EQ(r.err,
+            "bladesail run: gnuplot not found: the plots are not drawn; install "
+            "gnuplot-nox, then run `gnuplot NAME.gp` in " +
+                out.string() + "\n");
   for (const std::string& s : kStems) {
     EXPECT_TRUE(fs::exists(out / (s + ".gp"))) << s;
     EXPECT_FALSE(fs::exists(out / (s + ".svg"))) << s;
@@ -117,21 +118,20 @@ TEST_F(RunPlotsCommand, WithoutGnuplotOneNoteTheScriptsKeptAndExitZero) {
 
 TEST_F(RunPlotsCommand, AFailedRunLeavesNoPlots) {
   const fs::path out = dir_ / "out";
-  ASSERT_EQ(run_cli({"run", testing::write_tiny_case(dir_, "c.json").string(), "--out",
-                     out.string()})
-                .code,
-            kExitOk);
+  ASSERT_EQ(
+      run_cli({"run", testing::write_tiny_case(dir_, "c.json").string(), "--out", out.string()})
+          .code,
+      kExitOk);
   ASSERT_FALSE(plot_files(out).empty());
   // A violent run-up (0 → 100 %NR in 0.2 s) throws the lag hinge past the
   // 30° of the small-angle model: the run fails.
   std::ofstream(dir_ / "fast.csv") << "time_s,rotor_speed_pct\n0,0\n0.2,100\n";
-  const fs::path failing = testing::write_tiny_case(
-      dir_, "f.json",
-      {{"operation",
-        {{"type", "engage"},
-         {"profile", (dir_ / "fast.csv").string()},
-         {"rotor_speed_pct", nullptr},
-         {"revolutions", nullptr}}}});
+  const fs::path failing = testing::write_tiny_case(dir_, "f.json",
+                                                    {{"operation",
+                                                      {{"type", "engage"},
+                                                       {"profile", (dir_ / "fast.csv").string()},
+                                                       {"rotor_speed_pct", nullptr},
+                                                       {"revolutions", nullptr}}}});
   const testing::CliResult r = run_cli({"run", failing.string(), "--out", out.string()});
   ASSERT_EQ(r.code, kExitFailed) << r.err << r.out;
   EXPECT_EQ(json::parse(read_text(out / "metrics.json"))["status"], "failed");

@@ -123,11 +123,12 @@ class RunPlots : public bladesail::testing::ScratchDirTest {};
 
 TEST_F(RunPlots, AnArticulatedRunGetsEveryPlotButTheHubsAndEachColumnReadExists) {
   write_run(dir_ / "run", articulated_metrics("case"), articulated_history());
+  fs::create_directories(dir_ / "out");
   std::ostringstream err;
   const std::vector<Plot> plots = write_run_plots(dir_ / "run", dir_ / "out", "test", err);
-  EXPECT_EQ(stems(plots), (std::vector<std::string>{"tip_vs_time", "tip_vs_speed", "hinge_angles",
-                                                    "rotor_speed", "root_moments",
-                                                    "rotor_torque"}));
+  EXPECT_EQ(stems(plots),
+            (std::vector<std::string>{"tip_vs_time", "tip_vs_speed", "hinge_angles", "rotor_speed",
+                                      "root_moments", "rotor_torque"}));
   // The history is copied beside the scripts (they name no outside path).
   EXPECT_EQ(read_text(dir_ / "out/history.csv"), articulated_history());
   for (const Plot& p : plots) {
@@ -144,7 +145,9 @@ TEST_F(RunPlots, AnArticulatedRunGetsEveryPlotButTheHubsAndEachColumnReadExists)
     EXPECT_EQ(p.drawn, have_gnuplot()) << p.stem << ": " << err.str();
     EXPECT_EQ(fs::exists(dir_ / "out" / (p.stem + ".svg")), p.drawn);
   }
-  if (have_gnuplot()) EXPECT_EQ(err.str(), "");
+  if (have_gnuplot()) {
+    EXPECT_EQ(err.str(), "");
+  }
 }
 
 TEST_F(RunPlots, ContactIntervalsAreShadedFromTheColumnsInTheBladesColours) {
@@ -167,7 +170,8 @@ TEST_F(RunPlots, ContactIntervalsAreShadedFromTheColumnsInTheBladesColours) {
                             "'#ff7f0e'"),
             std::string::npos);
   std::size_t rects = 0;
-  for (std::size_t at = gp.find(" rect "); at != std::string::npos; at = gp.find(" rect ", at + 1)) {
+  for (std::size_t at = gp.find(" rect "); at != std::string::npos;
+       at = gp.find(" rect ", at + 1)) {
     ++rects;
   }
   EXPECT_EQ(rects, 3u);
@@ -188,7 +192,8 @@ TEST_F(RunPlots, StopLinesAreDrawnOnlyWhereTheStopIsEngaged) {
   EXPECT_EQ(line, "time_s,droop_deg,flap_deg,lag_deg");
   for (std::size_t i = 0; i < kSpeed.size(); ++i) {
     ASSERT_TRUE(std::getline(csv, line));
-    const std::string droop = line.substr(line.find(',') + 1, line.find(",3,") - line.find(',') - 1);
+    const std::string droop =
+        line.substr(line.find(',') + 1, line.find(",3,") - line.find(',') - 1);
     EXPECT_EQ(droop, kDroopEngaged[i] ? "-1" : "NaN") << "row " << i << ": " << line;
     EXPECT_NE(line.find(",3,-12"), std::string::npos) << line;  // never retract
   }
@@ -228,8 +233,8 @@ TEST_F(RunPlots, AHingelessRunHasNoHingePlotAndACoupledHubATiltPlot) {
     h << 0.1 * i << ",100,0,1,2,3,4,5,6,7,8,9," << 12.0 * i / 4 << ",0," << contact[i] << "\n";
   }
   json m = articulated_metrics("teeter");
-  m["provenance"]["completed"]["rotor"]["hub"] = {
-      {"type", "teetering"}, {"teeter", {{"stops", {{"angle_deg", 11.7}}}}}};
+  m["provenance"]["completed"]["rotor"]["hub"] = {{"type", "teetering"},
+                                                  {"teeter", {{"stops", {{"angle_deg", 11.7}}}}}};
   write_run(dir_, m, h.str());
   std::ostringstream err;
   const std::vector<Plot> plots = write_run_plots(dir_, dir_, "test", err);
@@ -240,8 +245,7 @@ TEST_F(RunPlots, AHingelessRunHasNoHingePlotAndACoupledHubATiltPlot) {
   EXPECT_NE(gp.find("using 'time_s':'teeter_deg'"), std::string::npos);
   // The teeter stops at ±11.7 deg, engaged throughout (they never retract).
   const std::string stops = read_text(dir_ / "hub_restraint.csv");
-  EXPECT_NE(stops.find("time_s,restraint_deg,restraint_neg_deg\n0,11.7,-11.7\n"),
-            std::string::npos)
+  EXPECT_NE(stops.find("time_s,restraint_deg,restraint_neg_deg\n0,11.7,-11.7\n"), std::string::npos)
       << stops;
 }
 
@@ -289,7 +293,8 @@ TEST_F(RunPlots, AFolderWithoutACompletedRunIsBadInputNamingTheFile) {
     (void)write_run_plots(dir_ / "failed", dir_ / "failed", "test", err);
     ADD_FAILURE() << "a failed run was plotted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find((dir_ / "failed/metrics.json").string() + ": /status: "
+    EXPECT_NE(std::string(e.what()).find((dir_ / "failed/metrics.json").string() +
+                                         ": /status: "
                                          "expected \"completed\""),
               std::string::npos)
         << e.what();

@@ -4,6 +4,7 @@
 // contact exactly when it penetrates an engaged stop (clearance < 0).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -19,13 +20,13 @@ std::size_t column(const analysis::History& h, const std::string& name) {
   return static_cast<std::size_t>(it - h.columns.begin());
 }
 
-/// Hinge angles within this of a stop angle are not compared: a row's
-/// contact is the solver's state over the step the row falls in (it changes
-/// only where the driver ends a step on the crossing, to 1e-6 s), while its
-/// angle is interpolated between the step's ends, so a row in the step's last
-/// microsecond before a crossing may sit that side of the stop by at most the
-/// hinge rate × 1e-6 s (below 1e-4 deg at the rates of an engagement).
-constexpr double kAngleToleranceDeg = 1e-3;
+/// Hinge angles within this of a stop angle are not compared. A row's
+/// contact is the sign of the solver's stop clearance (hub_elements.hpp)
+/// interpolated to the row like its hinge angle; the clearance is linear in
+/// the angle, so the two agree up to the rounding of interpolating β − β_stop
+/// rather than β (~1e-15 deg). A stiff stop spring is in contact exactly
+/// while penetrated (clearance < 0), so no wider band is needed.
+constexpr double kAngleToleranceDeg = 1e-9;
 
 struct Stop {
   double angle_deg;
@@ -46,11 +47,11 @@ int compare(const analysis::History& h, const std::string& contact, const std::s
       continue;
     }
     const bool on = *engaged(i);
-    const int expected = on && beta < lower.angle_deg ? lower.side
+    const int expected = on && beta < lower.angle_deg   ? lower.side
                          : on && beta > upper.angle_deg ? upper.side
                                                         : 0;
-    EXPECT_EQ(h.rows[i][c], expected) << contact << " at t = " << h.rows[i][0] << " s, " << angle
-                                      << " = " << beta;
+    EXPECT_EQ(h.rows[i][c], expected)
+        << contact << " at t = " << h.rows[i][0] << " s, " << angle << " = " << beta;
     ++compared;
   }
   return compared;
@@ -81,10 +82,11 @@ TEST(StopContact, TheH46EngagementIsOnAStopExactlyWhereItsHingePenetratesIt) {
     const std::string k = std::to_string(b);
     const int flap = compare(h, "flap_stop_contact_" + k, "flap_hinge_deg_" + k, {-1.0, -1},
                              {3.0, 1}, flap_engaged);
-    const int lag = compare(h, "lag_stop_contact_" + k, "lag_hinge_deg_" + k, {-12.0, -1},
-                            {5.0, 1}, always);
-    // Nearly every row is compared (few sit within 1e-3 deg of a stop).
-    EXPECT_GT(flap, static_cast<int>(0.99 * h.rows.size()));
+    const int lag =
+        compare(h, "lag_stop_contact_" + k, "lag_hinge_deg_" + k, {-12.0, -1}, {5.0, 1}, always);
+    // Nearly every row is compared (those left out: within 0.5 %NR of the
+    // retraction speed, about 12 of 701).
+    EXPECT_GT(flap, static_cast<int>(0.95 * h.rows.size()));
     EXPECT_GT(lag, static_cast<int>(0.99 * h.rows.size()));
     for (const auto& row : h.rows) {
       const double c = row[column(h, "flap_stop_contact_" + k)];
@@ -103,6 +105,33 @@ TEST(StopContact, TheH46EngagementIsOnAStopExactlyWhereItsHingePenetratesIt) {
   EXPECT_EQ(h.columns[3 + 8 * 3], "rotor_aero_torque_N_m");
   EXPECT_EQ(h.columns[4 + 8 * 3], "flap_stop_contact_1");
   EXPECT_EQ(h.columns[5 + 8 * 3], "lag_stop_contact_1");
+}
+
+TEST(StopContact, TheTeeteringHubIsOnItsStopsExactlyWhereItsTeeterExceedsThem) {
+  // The bundled teetering run-up with its stops moved in from 11.7 to 4 deg,
+  // which its swings (to 11.4 deg with the bundled stops) reach: the
+  // restraint contact is 1 exactly where |teeter angle| > 4 (its clearance,
+  // 4 − |β_T|, is interpolated to the rows as the tilt is).
+  analysis::LoadedCase lc =
+      analysis::load_case(testing::kRoot / "studies/examples/teetering_model_engage_step.json");
+  ASSERT_TRUE(lc.rotor.hub.coupled && lc.rotor.hub.coupled->restraint);
+  const double stop_deg = 4.0;
+  lc.rotor.hub.coupled->restraint->angle_rad = stop_deg * units::kDegToRad;
+  const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
+  ASSERT_TRUE(r.ok) << r.failure;
+  const analysis::History& h = r.history;
+  const std::size_t contact = column(h, "restraint_contact"), teeter = column(h, "teeter_deg");
+  EXPECT_EQ(h.columns.back(), "restraint_contact");
+  int on = 0, compared = 0;
+  for (const auto& row : h.rows) {
+    const double beta = std::abs(row[teeter]);
+    if (std::abs(beta - stop_deg) < kAngleToleranceDeg) continue;
+    EXPECT_EQ(row[contact], beta > stop_deg ? 1.0 : 0.0) << "t = " << row[0] << " s, " << beta;
+    on += row[contact] == 1.0;
+    ++compared;
+  }
+  EXPECT_GT(on, 0);  // The stops are reached.
+  EXPECT_EQ(compared, static_cast<int>(h.rows.size()));
 }
 
 }  // namespace
