@@ -7,7 +7,8 @@
 // stop whose clearance is negative, or a modal-swapping clamp), -1 on the
 // lower stop (droop, lag), +1 on the upper (flap, lead), 0 free. The sample
 // carries the clearances, which are linear in the hinge angles: interpolated
-// between two samples they are the clearances at the interpolated angles.
+// between two samples they are the clearances at the interpolated angles
+// (but in the one step over which a stop retracts or re-engages).
 #pragma once
 
 namespace bladesail::dynamics {

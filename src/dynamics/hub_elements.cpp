@@ -100,7 +100,7 @@ double HubElements::clearance(int i, const Eigen::VectorXd& q) const {
   return 1.0;
 }
 
-void HubElements::stop_contact(const Eigen::VectorXd& q, BladeSample& out) const {
+void HubElements::stop_clearances(const Eigen::VectorXd& q, BladeSample& out) const {
   for (int i = 0; i < stop_count(); ++i) {
     if (!engaged(stop_id(i))) continue;
     const double g = clearance(i, q) * units::kRadToDeg;
@@ -198,7 +198,7 @@ void HubElements::hinge_root_moments(double t, const Eigen::VectorXd& q, const E
                                      Eigen::VectorXd& f, BladeSample& out) const {
   const structure::RootDofs& root = case_.model.root_dofs();
   if (!root.flap_hinge && !root.lag_hinge) return;
-  stop_contact(q, out);
+  stop_clearances(q, out);
   const Instant at = hinge_instant_at(case_, t);
   for (const auto& dof : {root.flap_hinge, root.lag_hinge}) {
     if (dof) f[*dof] = 0.0;

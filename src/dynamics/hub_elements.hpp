@@ -80,7 +80,7 @@ class HubElements {
                           Eigen::VectorXd& f, BladeSample& out) const;
   /// Sets out's stop clearances (deg) from the stops at q (only its hinge
   /// entries are read); absent and retracted stops keep kNoStop.
-  void stop_contact(const Eigen::VectorXd& q, BladeSample& out) const;
+  void stop_clearances(const Eigen::VectorXd& q, BladeSample& out) const;
   const StopImpacts& impacts() const { return impacts_; }
 
  private:
