@@ -34,22 +34,23 @@ struct Stop {
 };
 
 /// Compares a contact column with the hinge angle against the stops (engaged
-/// when `engaged(row)`): returns the rows compared.
+/// when `engaged(row)`): returns the rows compared. With `clamps` (modal
+/// swapping, where a blade on a flap-hinge stop is clamped exactly at its
+/// angle) a row at a stop angle is in contact; without, it is not compared.
 template <class Engaged>
 int compare(const analysis::History& h, const std::string& contact, const std::string& angle,
-            const Stop& lower, const Stop& upper, Engaged engaged) {
+            const Stop& lower, const Stop& upper, Engaged engaged, bool clamps = false) {
   const std::size_t c = column(h, contact), a = column(h, angle);
   int compared = 0;
   for (std::size_t i = 0; i < h.rows.size(); ++i) {
     const double beta = h.rows[i][a];
-    if (std::abs(beta - lower.angle_deg) < kAngleToleranceDeg ||
-        std::abs(beta - upper.angle_deg) < kAngleToleranceDeg || !engaged(i).has_value()) {
-      continue;
-    }
+    const bool at_lower = std::abs(beta - lower.angle_deg) < kAngleToleranceDeg;
+    const bool at_upper = std::abs(beta - upper.angle_deg) < kAngleToleranceDeg;
+    if (((at_lower || at_upper) && !clamps) || !engaged(i).has_value()) continue;
     const bool on = *engaged(i);
-    const int expected = on && beta < lower.angle_deg   ? lower.side
-                         : on && beta > upper.angle_deg ? upper.side
-                                                        : 0;
+    const int expected = on && (beta < lower.angle_deg || at_lower)   ? lower.side
+                         : on && (beta > upper.angle_deg || at_upper) ? upper.side
+                                                                      : 0;
     EXPECT_EQ(h.rows[i][c], expected)
         << contact << " at t = " << h.rows[i][0] << " s, " << angle << " = " << beta;
     ++compared;
@@ -105,6 +106,34 @@ TEST(StopContact, TheH46EngagementIsOnAStopExactlyWhereItsHingePenetratesIt) {
   EXPECT_EQ(h.columns[3 + 8 * 3], "rotor_aero_torque_N_m");
   EXPECT_EQ(h.columns[4 + 8 * 3], "flap_stop_contact_1");
   EXPECT_EQ(h.columns[5 + 8 * 3], "lag_stop_contact_1");
+}
+
+TEST(StopContact, InModalSwappingAClampedBladeIsInContact) {
+  // The same engagement with mode swapping: a blade on its droop or flap stop
+  // is clamped at the stop angle (clearance 0, no penetration), which counts
+  // as contact; every row is compared but those at the retraction speed.
+  analysis::LoadedCase lc =
+      analysis::load_case(testing::kRoot / "studies/examples/h46_engage_linear.json");
+  lc.c.operation.duration_s = 14.0;
+  lc.solver.space = analysis::SolutionSpace::kModalSwapping;
+  const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
+  ASSERT_TRUE(r.ok) << r.failure;
+  const analysis::History& h = r.history;
+  const std::size_t speed = column(h, "rotor_speed_pct");
+  const auto engaged = [&](std::size_t i) -> std::optional<bool> {
+    const double s = h.rows[i][speed];
+    if (std::abs(s - 50.0) < 0.5) return std::nullopt;
+    return s < 50.0;
+  };
+  int clamped = 0;
+  for (int b = 1; b <= 3; ++b) {
+    const std::string k = std::to_string(b);
+    const int flap = compare(h, "flap_stop_contact_" + k, "flap_hinge_deg_" + k, {-1.0, -1},
+                             {3.0, 1}, engaged, true);
+    EXPECT_GT(flap, static_cast<int>(0.95 * h.rows.size()));
+    for (const auto& row : h.rows) clamped += row[column(h, "flap_hinge_deg_" + k)] == -1.0;
+  }
+  EXPECT_GT(clamped, 0);  // Blades rest clamped on the droop stop.
 }
 
 TEST(StopContact, TheTeeteringHubIsOnItsStopsExactlyWhereItsTeeterExceedsThem) {
