@@ -388,9 +388,9 @@ std::string hinge_script(const Run& r, const std::string& stem, const fs::path& 
   std::ostringstream g;
   preamble(g, stem, 900, flap && lag ? 820 : 480, "hinge angles vs time");
   g << "set multiplot layout " << (flap && lag ? 2 : 1) << ",1 title "
-    << title_expr(r,
-                  "hinge angles; dashed: stops where engaged; shaded: stop contact (blade "
-                  "colours)")
+    << title_expr(r, std::string("hinge angles; dashed: stops where engaged") +
+                         (r.stop_schedule ? " (flap stops on a schedule: not drawn)" : "") +
+                         "; shaded: stop contact (blade colours)")
     << "\n";
   if (flap) {
     if (!lag) g << "set xlabel 'time (s)'\n";
@@ -556,6 +556,8 @@ std::vector<Plot> write_run_plots(const fs::path& run_dir, const fs::path& out_d
                                   const std::string& command, std::ostream& err) {
   const Run r = read_run(run_dir);
   std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw OutputError("cannot create " + out_dir.string() + ": " + ec.message());
   if (!fs::equivalent(run_dir, out_dir, ec)) {
     write_file_atomic(out_dir / kHistory, r.history_text);
   }

@@ -22,10 +22,14 @@ struct Plot {
 };
 
 /// Writes the plots of the run folder `run_dir` into `out_dir` (which may be
-/// `run_dir`) and draws them; a plot gnuplot cannot draw is noted on `err`
-/// (naming `command`) and returned with drawn = false. Throws InputError if
-/// run_dir holds no completed run (metrics.json with status "completed" and
-/// history.csv), OutputError if a file cannot be written.
+/// `run_dir`; created if missing; history.csv is copied there if it is not),
+/// after removing any earlier run plots there, and draws them. A plot gnuplot
+/// cannot draw is noted on `err` (naming `command`) and returned with drawn =
+/// false; without gnuplot on PATH one note says so for all. Throws InputError
+/// if run_dir holds no completed run (metrics.json with status "completed"
+/// and history.csv with the run's columns), OutputError if a file cannot be
+/// written. Titles and the plotted stems depend on the run (no hinge plot for
+/// hingeless blades, a hub tilt plot for teetering and gimballed hubs).
 std::vector<Plot> write_run_plots(const std::filesystem::path& run_dir,
                                   const std::filesystem::path& out_dir, const std::string& command,
                                   std::ostream& err);

@@ -123,13 +123,13 @@ class RunPlots : public bladesail::testing::ScratchDirTest {};
 
 TEST_F(RunPlots, AnArticulatedRunGetsEveryPlotButTheHubsAndEachColumnReadExists) {
   write_run(dir_ / "run", articulated_metrics("case"), articulated_history());
-  fs::create_directories(dir_ / "out");
   std::ostringstream err;
   const std::vector<Plot> plots = write_run_plots(dir_ / "run", dir_ / "out", "test", err);
   EXPECT_EQ(stems(plots),
             (std::vector<std::string>{"tip_vs_time", "tip_vs_speed", "hinge_angles", "rotor_speed",
                                       "root_moments", "rotor_torque"}));
-  // The history is copied beside the scripts (they name no outside path).
+  // The output folder is created and the history copied beside the scripts
+  // (they name no outside path).
   EXPECT_EQ(read_text(dir_ / "out/history.csv"), articulated_history());
   for (const Plot& p : plots) {
     EXPECT_FALSE(p.title.empty());
@@ -200,6 +200,21 @@ TEST_F(RunPlots, StopLinesAreDrawnOnlyWhereTheStopIsEngaged) {
   const std::string gp = read_text(dir_ / "hinge_angles.gp");
   EXPECT_NE(gp.find("'hinge_stops.csv' using 'time_s':'droop_deg'"), std::string::npos);
   EXPECT_EQ(gp.find("lead_deg"), std::string::npos);
+}
+
+TEST_F(RunPlots, FlapStopsRetractedByACaseScheduleAreNotDrawn) {
+  // Their engagement follows the case's schedule, not the rotor's speeds: no
+  // line rather than a wrong one; the lag stop keeps its line.
+  json m = articulated_metrics("case");
+  m["provenance"]["completed"]["case"]["controls"]["schedules"]["stop_retraction_fraction"] =
+      json::object();
+  write_run(dir_, m, articulated_history());
+  std::ostringstream err;
+  (void)write_run_plots(dir_, dir_, "test", err);
+  const std::string stops = read_text(dir_ / "hinge_stops.csv");
+  EXPECT_NE(stops.find("\ntime_s,lag_deg\n"), std::string::npos) << stops;
+  EXPECT_NE(read_text(dir_ / "hinge_angles.gp").find("flap stops on a schedule: not drawn"),
+            std::string::npos);
 }
 
 TEST_F(RunPlots, TheTipPlotsDrawTheClearanceBelowTheRotorPlane) {
