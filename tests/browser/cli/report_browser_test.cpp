@@ -4,8 +4,8 @@
 // no console message (no script runs and nothing is fetched, so any message
 // is a failure such as a resource that did not load), the DOM Chromium built
 // must hold every inlined plot, and every link and image of the file must
-// resolve (a fragment to an id of the page, a relative path to a file beside
-// it; nothing absolute: the report is self-contained).
+// resolve (a fragment to an id of the page, a relative path to a file or
+// result folder beside it; nothing absolute: the report is self-contained).
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -124,7 +124,7 @@ TEST_F(ReportInBrowser, ReportOfBundledExamplesRendersWithEveryPlotAndLink) {
     if (ref[0] == '#') {
       EXPECT_NE(html.find("id=\"" + ref.substr(1) + "\""), std::string::npos) << ref;
     } else {
-      EXPECT_TRUE(fs::is_regular_file(page.parent_path() / ref)) << ref;
+      EXPECT_TRUE(fs::exists(page.parent_path() / ref)) << ref;  // a file or a result folder
     }
   }
 
