@@ -107,7 +107,11 @@ dynamics::MotionState start_state(const rotor::Rotor& rotor, const Case& c,
   for (info.revolutions = 1; info.revolutions <= static_cast<int>(c.initial.max_revolutions);
        ++info.revolutions) {
     const dynamics::DriverOutcome out = dynamics::integrate(
-        system, s, info.revolutions * period, rotor_speed, options.driver, [](const auto&) {});
+        system, s, info.revolutions * period, rotor_speed, options.driver, [](const auto&) {},
+        options.cancel);
+    if (options.progress) {
+      options.progress("periodic start, revolution " + std::to_string(info.revolutions), -1.0);
+    }
     if (!out.ok) {
       throw StartFailure("periodic start, revolution " + std::to_string(info.revolutions) + ": " +
                          out.failure);
@@ -275,7 +279,14 @@ Result simulate_coupled(const rotor::Rotor& rotor, const Case& c, const SolverOp
   const dynamics::DriverOutcome out = dynamics::integrate(
       system, s, c.operation.duration_s,
       [&](double t) { return c.operation.profile.at(t, omega0).omega_rad_per_s; }, options.driver,
-      observe);
+      [&, next_report = 0.0](const dynamics::MotionState& st) mutable {
+        observe(st);
+        if (options.progress && st.t >= next_report) {  // every 1 % of the run
+          options.progress("transient", st.t / c.operation.duration_s);
+          next_report = st.t + 0.01 * c.operation.duration_s;
+        }
+      },
+      options.cancel);
   r.ok = out.ok;
   r.failure = out.failure;
   r.failure_time_s = out.failure_time_s;

@@ -136,7 +136,11 @@ dynamics::MotionState periodic_state(const dynamics::BladeCase& bc, const Initia
   for (info.revolutions = 1; info.revolutions <= static_cast<int>(ic.max_revolutions);
        ++info.revolutions) {
     const dynamics::DriverOutcome out = dynamics::integrate(
-        *system, s, info.revolutions * period, rotor_speed, options.driver, [](const auto&) {});
+        *system, s, info.revolutions * period, rotor_speed, options.driver, [](const auto&) {},
+        options.cancel);
+    if (options.progress) {
+      options.progress("periodic start, revolution " + std::to_string(info.revolutions), -1.0);
+    }
     if (!out.ok) {
       throw StartFailure("periodic start, revolution " + std::to_string(info.revolutions) + ": " +
                          out.failure);

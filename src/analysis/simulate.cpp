@@ -274,8 +274,10 @@ struct Prepared {
   double shaft_interval_s = 0.0;  ///< > 0: record the shaft torques at about this interval.
 };
 
-BladeRun run_blade(const rotor::Rotor& rotor, const Case& c, const SolverOptions& options,
+BladeRun run_blade(const rotor::Rotor& rotor, const Case& c, const SolverOptions& all_blades,
                    const Prepared& prepared, int blade) {
+  SolverOptions options = all_blades;
+  if (blade != 0) options.progress = nullptr;  // the first blade reports for all
   const structure::BladeModel& model = prepared.model;
   const SectionModels& sections = prepared.sections;
   const dynamics::ModalBasis* basis = prepared.basis;
@@ -330,13 +332,14 @@ BladeRun run_blade(const rotor::Rotor& rotor, const Case& c, const SolverOptions
     previous = sample;
     previous_t = st.t;
     if (shaft) run.shaft.push_back({st.t, torque, system.lag_momentum(st)});
+    if (output && options.progress) options.progress("transient", st.t / c.operation.duration_s);
   };
   const dynamics::DriverOutcome out = dynamics::integrate(
       system, s, c.operation.duration_s,
       [&](double t) {
         return c.operation.profile.at(t, rotor.hub.rotor_speed_rad_per_s).omega_rad_per_s;
       },
-      options.driver, observe);
+      options.driver, observe, options.cancel);
   run.ok = out.ok;
   run.failure = out.failure;
   run.failure_time_s = out.failure_time_s;
@@ -440,10 +443,18 @@ Result torque_driven(const rotor::Rotor& rotor, const Case& c, const SolverOptio
   const double blades_inertia =
       rotor.hub.blades * dynamics::blade_shaft_inertia_kg_m2(prepared.model, rotor);
   prepared.shaft_interval_s = 0.5 * d.time_step_s;
+  int iteration = 0;
   const auto run_along = [&](const operation::RotorSpeedProfile& profile, ShaftHistory& shaft) {
     Case along = c;
     along.operation.profile = profile;
-    std::vector<BladeRun> runs = run_blades(rotor, along, options, prepared);
+    SolverOptions reported = options;
+    if (options.progress) {
+      const std::string prefix = "rotor-speed iteration " + std::to_string(++iteration) + ", ";
+      reported.progress = [&options, prefix](const std::string& phase, double fraction) {
+        options.progress(prefix + phase, fraction);
+      };
+    }
+    std::vector<BladeRun> runs = run_blades(rotor, along, reported, prepared);
     shaft.clear();
     for (BladeRun& run : runs) shaft.push_back(std::move(run.shaft));
     return assemble(runs, along, omega0);

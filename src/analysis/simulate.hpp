@@ -11,6 +11,7 @@
 // once (analysis/input_cache.hpp, through DataReaders).
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -43,6 +44,14 @@ struct SolverOptions {
   int aero_stations = 10;                 ///< Modal spaces: Gauss points over the aerodynamic span.
   double modal_reference_fraction = 1.0;  ///< Ω_ref/Ω₀ of the mode sets.
   int threads = 1;                        ///< Blades run in parallel on up to this many threads.
+  /// Run-time hooks of a long run (`bladesail run`), no input sets them.
+  /// Once `cancel` is true every integration stops after its current step
+  /// and the run fails "interrupted" (Ctrl-C). `progress` is called from one
+  /// thread only (the first blade's, or the coupled rotor's) with the phase
+  /// ("periodic start, revolution 3", "transient", "rotor-speed iteration 2,
+  /// transient") and the fraction of it done (negative: not known).
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(const std::string& phase, double fraction)> progress;
   /// Empty if valid, else what is wrong.
   std::string validate() const;
 };

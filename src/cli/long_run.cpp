@@ -20,6 +20,8 @@ namespace {
 struct Interruption {
   std::atomic<bool> requested{false};
   std::atomic<int> signal{0};
+  std::atomic<const char*> note{nullptr};  ///< What the handler writes (a literal).
+  std::atomic<std::size_t> note_size{0};
 };
 static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
 
@@ -31,19 +33,18 @@ Interruption& interruption() {
 void on_interrupt(int sig) {
   interruption().signal.store(sig);
   interruption().requested.store(true);
-  static const char note[] =
-      "\nbladesail: interrupted: letting the running transients finish (they are "
-      "recorded); interrupt again to stop at once\n";
-  if (write(STDERR_FILENO, note, sizeof note - 1) < 0) {
+  if (write(STDERR_FILENO, interruption().note.load(), interruption().note_size.load()) < 0) {
     // Nothing to do: the note is a courtesy.
   }
 }
 
 }  // namespace
 
-InterruptHandlers::InterruptHandlers() {
+InterruptHandlers::InterruptHandlers(std::string_view note) {
   interruption().requested.store(false);
   interruption().signal.store(0);
+  interruption().note.store(note.data());
+  interruption().note_size.store(note.size());
   struct sigaction sa {};
   sa.sa_handler = on_interrupt;
   sigemptyset(&sa.sa_mask);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace bladesail::cli {
@@ -23,7 +24,11 @@ namespace bladesail::cli {
 /// of other threads are not cut.
 class InterruptHandlers {
  public:
-  InterruptHandlers();
+  /// The note the handler writes on stderr (it must outlive the handlers: a literal).
+  static constexpr std::string_view kTransientsFinish =
+      "\nbladesail: interrupted: letting the running transients finish (they are recorded); "
+      "interrupt again to stop at once\n";
+  explicit InterruptHandlers(std::string_view note = kTransientsFinish);
   ~InterruptHandlers();
   InterruptHandlers(const InterruptHandlers&) = delete;
   InterruptHandlers& operator=(const InterruptHandlers&) = delete;

@@ -2,12 +2,24 @@
 // writes DIR/metrics.json and DIR/history.csv, the run plots (gnuplot
 // scripts, drawn as SVGs where gnuplot is installed; report/run_plots.hpp)
 // and prints the headline metrics. A failed run leaves no history and no plots.
+// On a terminal a progress line shows the phase (periodic start, transient,
+// rotor-speed iteration of a torque-driven run) and the time left. SIGINT or
+// SIGTERM stops the integration after its current step: metrics.json says
+// "interrupted" (where and when, no results) and the command exits 130/143;
+// a run that had already finished keeps its results and exits so too. The
+// hidden --interrupt-at-s T raises SIGINT once the transient passes T (a
+// test hook).
+#include <csignal>
 #include <filesystem>
+#include <iomanip>
 #include <ostream>
+#include <sstream>
 
 #include "analysis/simulate.hpp"
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "cli/long_run.hpp"
+#include "cli/progress_line.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "report/run_plots.hpp"
@@ -28,6 +40,13 @@ std::string plots_text(const std::vector<report::Plot>& plots, const std::string
   return out.empty() ? out : (any_drawn ? ", plots: " : ", plot scripts: ") + out;
 }
 
+/// A time in seconds to the millisecond ("5.001").
+std::string time_text(double t_s) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(3) << t_s;
+  return os.str();
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app, const Streams& io, Action& action) {
@@ -35,6 +54,7 @@ void add_run_command(CLI::App& app, const Streams& io, Action& action) {
     std::string file, out;
     bool json = false, plots = true;
     int threads = 1;
+    double interrupt_at_s = 0.0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -47,14 +67,36 @@ void add_run_command(CLI::App& app, const Streams& io, Action& action) {
                 "installed) into the output folder (default: on)");
   cmd->add_option("--threads", o->threads, "Blades integrated in parallel")
       ->check(CLI::Range(1, 64));
+  cmd->add_option("--interrupt-at-s", o->interrupt_at_s,
+                  "Test hook: raise SIGINT once the transient passes this time")
+      ->group("");
   cmd->callback([&io, &action, o] {
     action = [&io, o] {
       analysis::LoadedCase lc = analysis::load_case(o->file);
       lc.solver.threads = o->threads;
       prepare_output_dir(o->out, "--out");
       for (const std::string& w : lc.warnings) io.err << "bladesail run: warning: " << w << "\n";
+      const InterruptHandlers handlers(
+          "\nbladesail run: interrupted: the run stops after its current step; interrupt "
+          "again to stop at once\n");
+      ProgressLine line(io.err, "run", &io.err == &std::cerr && ProgressLine::wanted(o->json));
+      lc.solver.cancel = handlers.token();
+      std::string last_phase;
+      if (line.enabled() || o->interrupt_at_s > 0.0) {
+        lc.solver.progress = [&, at = o->interrupt_at_s, duration = lc.c.operation.duration_s](
+                                 const std::string& phase, double fraction) {
+          if (phase != last_phase) line.begin_phase();  // the estimate is per phase
+          last_phase = phase;
+          line.update(phase, fraction >= 0.0 ? std::optional<double>(fraction) : std::nullopt);
+          if (at > 0.0 && phase.ends_with("transient") && fraction * duration >= at)
+            std::raise(SIGINT);
+        };
+      }
       const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
+      line.clear();
+      const int signal = handlers.signal();
       nlohmann::json metrics = r.metrics_json();
+      if (signal != 0 && !r.ok) metrics["status"] = "interrupted";
       metrics["case"] = lc.c.name;
       metrics["rotor"] = lc.rotor.name;
       metrics["tip_clearance_pct_R"] = lc.c.tip_clearance_pct_R;
@@ -79,9 +121,21 @@ void add_run_command(CLI::App& app, const Streams& io, Action& action) {
       if (o->json) {
         io.out << metrics.dump(2) << "\n";
       } else {
-        io.out << lc.c.name << "\n  " << r.one_line() << "\n  results: " << o->out
-               << "/metrics.json" << (r.ok ? ", " + o->out + "/history.csv" : "")
-               << plots_text(plots, o->out) << "\n";
+        io.out << lc.c.name << "\n  "
+               << (signal != 0 && !r.ok
+                       ? "INTERRUPTED at t = " + time_text(r.failure_time_s) + " s: no results"
+                       : r.one_line())
+               << "\n  results: " << o->out << "/metrics.json"
+               << (r.ok ? ", " + o->out + "/history.csv" : "") << plots_text(plots, o->out) << "\n";
+      }
+      if (signal != 0) {
+        const int code = interrupted_exit_code(signal);
+        io.err << "bladesail run: exit " << code << ": "
+               << (r.ok ? "the run had finished; its results are kept"
+                        : "interrupted at t = " + time_text(r.failure_time_s) +
+                              " s; metrics.json says so and holds no results")
+               << "\n";
+        return code;
       }
       if (!r.ok) io.err << "bladesail run: " << r.failure << "\n";
       return r.ok ? kExitOk : kExitFailed;

@@ -78,7 +78,8 @@ void evaluate_events(const EventModel& m, const MotionState& s, std::vector<doub
 DriverOutcome integrate(EventModel& model, MotionState& s, double t_end,
                         const std::function<double(double)>& rotor_speed,
                         const EventDriverOptions& options,
-                        const std::function<void(const MotionState&)>& observe) {
+                        const std::function<void(const MotionState&)>& observe,
+                        const std::atomic<bool>* cancel) {
   DriverOutcome out;
   Stepper stepper(options);
   model.begin_step(s);
@@ -177,6 +178,7 @@ DriverOutcome integrate(EventModel& model, MotionState& s, double t_end,
     ++out.stats.steps;
     if (!s.q.allFinite() || !s.v.allFinite()) return fail("non-finite state");
     observe(s);
+    if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return fail("interrupted");
   }
   return out;
 }

@@ -20,6 +20,7 @@
 // growth bounds. Δψ and h_max are then upper bounds, not the step.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -85,9 +86,12 @@ struct DriverOutcome {
 /// Integrates `model` from `s` to `t_end`. `rotor_speed(t)` (rad/s, ≥ 0) sets
 /// the step; `observe(s)` is called after every accepted step (and once at the
 /// start). Never throws for a diverging run: the outcome says why it stopped.
+/// Once `cancel` (may be null) is true it stops after the step it is taking,
+/// failed with the reason "interrupted" (Ctrl-C).
 DriverOutcome integrate(EventModel& model, MotionState& s, double t_end,
                         const std::function<double(double)>& rotor_speed,
                         const EventDriverOptions& options,
-                        const std::function<void(const MotionState&)>& observe);
+                        const std::function<void(const MotionState&)>& observe,
+                        const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace bladesail::dynamics
