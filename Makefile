@@ -92,9 +92,12 @@ demo: build
 	$(BIN) study studies/examples/study_spoiler.json --out $(RESULTS)/study_spoiler --threads $(JOBS)
 	$(BIN) study studies/examples/pareto_spoiler_torque.json --out $(RESULTS)/pareto_spoiler_torque \
 	  --threads $(JOBS)
+	$(BIN) report $(RESULTS) --out $(RESULTS)/report.html
 	@echo "Results are in $(RESULTS)/ (SHOL plot: $(RESULTS)/shol_h46_frigate/shol.svg; design study:"
 	@echo "  $(RESULTS)/study_spoiler/summary.txt, optimum.json, cases.svg: baseline vs optimum per case;"
 	@echo "  Pareto front: $(RESULTS)/pareto_spoiler_torque/pareto.svg, pareto.csv, summary.txt)"
+	@echo "All of it in one page: $(RESULTS)/report.html (open it in a browser; plots and their"
+	@echo "  scripts in $(RESULTS)/report_files/)"
 
 # The long physics tests that `make sanitize` leaves out: each runs the same code as a shorter
 # sibling that it keeps (the modal-space periodic starts, the other transients), and together they
@@ -131,9 +134,20 @@ fuzz: fuzz-build
 fuzz-ci: fuzz-build
 	FUZZ_JOBS=$(JOBS) tests/fuzz/run_all.sh $(FUZZ) $(FUZZ_CI_SECONDS)
 
-docs: configure
-	cmake --build $(BUILD) --target bladesail_docs -j $(JOBS)
+# The generated key tables of docs/file-formats.md, and the pictures of README.md and
+# docs/tutorial.md (docs/images), drawn by the program from bundled examples.
+PICTURES = build/docs-pictures
+docs: build
 	$(BUILD)/bin/bladesail_docs docs/file-formats.md
+	rm -rf $(PICTURES) && mkdir -p docs/images
+	$(BIN) run studies/examples/h46_engage_linear.json --out $(PICTURES)/engage
+	$(BIN) shol studies/examples/shol_h46_resupply_spot1.json --out $(PICTURES)/shol --threads $(JOBS)
+	$(BIN) study studies/examples/study_spoiler.json --out $(PICTURES)/study --threads $(JOBS)
+	cp $(PICTURES)/engage/tip_vs_time.svg docs/images/tutorial_tip_vs_time.svg
+	cp $(PICTURES)/engage/hinge_angles.svg docs/images/tutorial_hinge_angles.svg
+	cp $(PICTURES)/shol/shol.svg docs/images/tutorial_shol.svg
+	cp $(PICTURES)/study/convergence.svg docs/images/tutorial_convergence.svg
+	cp $(PICTURES)/study/cases.svg docs/images/tutorial_cases.svg
 
 format:
 	find src optim tests -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
