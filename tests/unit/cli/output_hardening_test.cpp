@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scoped_env.hpp"
 #include "support/scratch_dir.hpp"
 
 #include "core/error.hpp"
@@ -175,25 +176,7 @@ TEST_F(OutputTest, ACompareFolderWithoutResultsIsBadInput) {
 
 // ------------------------------------------------------------ stale plots
 
-/// Sets an environment variable for the scope of the object.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const char* value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    ::setenv(name, value, 1);
-  }
-  ~ScopedEnv() {
-    if (old_) {
-      ::setenv(name_, old_->c_str(), 1);
-    } else {
-      ::unsetenv(name_);
-    }
-  }
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
+using bladesail::testing::ScopedEnv;
 
 TEST_F(OutputTest, APlotThatCannotBeDrawnLeavesNoOldPlot) {
   const fs::path out = dir_ / "out";

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scoped_env.hpp"
 #include "support/scratch_dir.hpp"
 
 #include "core/process.hpp"
@@ -30,27 +31,7 @@ bool have_gnuplot() { return run_process({"gnuplot", {"--version"}, {}, {}, {}})
 const std::vector<std::string> kStems{"tip_vs_time", "tip_vs_speed", "hinge_angles",
                                       "rotor_speed", "root_moments", "rotor_torque"};
 
-/// Sets an environment variable for the scope of the object.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const char* value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    ::setenv(name, value, 1);
-  }
-  ~ScopedEnv() {
-    if (old_) {
-      ::setenv(name_, old_->c_str(), 1);
-    } else {
-      ::unsetenv(name_);
-    }
-  }
-  ScopedEnv(const ScopedEnv&) = delete;
-  ScopedEnv& operator=(const ScopedEnv&) = delete;
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
+using bladesail::testing::ScopedEnv;
 
 /// The files of `dir` that are plots: scripts, SVGs, extracts, gnuplot logs.
 std::vector<std::string> plot_files(const fs::path& dir) {
