@@ -7,8 +7,7 @@
 # docs, format, bench, deps, clean.
 
 BUILD    ?= build/release
-ASAN     ?= build/asan
-FUZZ     ?= build/fuzz
+CHECK    ?= build/check
 # Seconds per fuzz harness: `make fuzz` (long) and `make fuzz-ci` (the CI stage).
 FUZZ_SECONDS    ?= 600
 FUZZ_CI_SECONDS ?= 20
@@ -27,7 +26,7 @@ BROWSER_PACKAGES = chromium
 # The fuzz build needs clang with its libFuzzer runtime and OpenMP (tests/fuzz).
 FUZZ_PACKAGES = clang libclang-rt-dev libomp-dev
 
-.PHONY: demo test test-slow test-browser regress build configure deps fuzz-deps sanitize fuzz-build fuzz fuzz-ci docs format \
+.PHONY: demo test test-slow test-browser regress build configure deps fuzz-deps check-build sanitize fuzz fuzz-ci docs format \
         bench clean
 
 # Installs whichever of $(1) is missing (apt-get update first, only when needed).
@@ -108,31 +107,29 @@ ASAN_SKIP := $(ASAN_SKIP)|CobylaOnTheWorstCaseAndIpoptOnTheEpigraphAgree
 ASAN_SKIP := $(ASAN_SKIP)|HubAndLaggingBladeOscillateAtTheCoupledFrequency
 ASAN_SKIP := $(ASAN_SKIP)|DefaultModalSpaceAgreesWithTheFullSpaceAndImpactsMeanTheSame
 
+# One clang build serves the sanitizer tests and the fuzz harnesses (CI compiles the tree once
+# for both stages): ASan + UBSan, libFuzzer's coverage instrumentation in every library
+# (BLADESAIL_FUZZ), assertions on, -O1 with frame pointers and line tables only (-g1: reports
+# keep functions, files and lines, and the build is quicker).
+check-build: fuzz-deps
+	cmake -S . -B $(CHECK) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DBLADESAIL_BUILD_BENCHMARKS=OFF -DBLADESAIL_FUZZ=ON
+	cmake --build $(CHECK) -j $(JOBS)
+
 # The unit, verification and cli tests (not the bundled examples, not ASAN_SKIP) once more under
-# AddressSanitizer and UndefinedBehaviorSanitizer (optimized, with frame pointers and line tables
-# only, -g1: reports keep functions, files and lines, and the build is quicker).
-sanitize: deps
-	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLADESAIL_BUILD_BENCHMARKS=OFF \
-	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DBLADESAIL_SANITIZE=address,undefined
-	cmake --build $(ASAN) -j $(JOBS)
-	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+# AddressSanitizer and UndefinedBehaviorSanitizer.
+sanitize: check-build
+	cd $(CHECK) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest -LE 'slow|examples|regress|browser' -E '$(ASAN_SKIP)' --output-on-failure -j $(JOBS)
 
-# libFuzzer harnesses (tests/fuzz, docs/validation/fuzzing.md): clang, coverage, ASan + UBSan,
-# assertions on (-O1 -g1 without NDEBUG); only the libraries the harnesses link are built.
-fuzz-build: fuzz-deps
-	cmake -S . -B $(FUZZ) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DBLADESAIL_BUILD_TESTS=OFF \
-	  -DBLADESAIL_BUILD_BENCHMARKS=OFF -DBLADESAIL_FUZZ=ON
-	cmake --build $(FUZZ) -j $(JOBS) --target fuzz_all
-
-# Every harness for FUZZ_SECONDS (default 10 min each), the corpora kept in $(FUZZ)/fuzz-corpus.
-fuzz: fuzz-build
-	FUZZ_JOBS=$(JOBS) tests/fuzz/run_all.sh $(FUZZ) $(FUZZ_SECONDS)
+# libFuzzer harnesses (tests/fuzz, docs/validation/fuzzing.md) of that build: every harness for
+# FUZZ_SECONDS (default 10 min each), the corpora kept in $(CHECK)/fuzz-corpus.
+fuzz: check-build
+	FUZZ_JOBS=$(JOBS) tests/fuzz/run_all.sh $(CHECK) $(FUZZ_SECONDS)
 
 # The bounded CI stage: every harness for FUZZ_CI_SECONDS.
-fuzz-ci: fuzz-build
-	FUZZ_JOBS=$(JOBS) tests/fuzz/run_all.sh $(FUZZ) $(FUZZ_CI_SECONDS)
+fuzz-ci: check-build
+	FUZZ_JOBS=$(JOBS) tests/fuzz/run_all.sh $(CHECK) $(FUZZ_CI_SECONDS)
 
 # The generated key tables of docs/file-formats.md, and the pictures of README.md and
 # docs/tutorial.md (docs/images), drawn by the program from bundled examples.
@@ -158,4 +155,4 @@ bench: deps
 	$(BUILD)/tests/bladesail_bench
 
 clean:
-	rm -rf $(BUILD) $(ASAN) $(FUZZ) results
+	rm -rf $(BUILD) $(CHECK) results

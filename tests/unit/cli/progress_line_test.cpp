@@ -61,7 +61,9 @@ TEST(ProgressLine, SilentWhenDisabled) {
   }
   EXPECT_TRUE(err.str().empty());
   EXPECT_FALSE(ProgressLine::wanted(true));  // --json: never
-  if (isatty(fileno(stdout)) == 0) EXPECT_FALSE(ProgressLine::wanted(false));
+  if (isatty(fileno(stdout)) == 0) {
+    EXPECT_FALSE(ProgressLine::wanted(false));
+  }
 }
 
 }  // namespace
