@@ -100,7 +100,7 @@ demo: build
 
 # The long physics tests that `make sanitize` leaves out: each runs the same code as a shorter
 # sibling that it keeps (the modal-space periodic starts, the other transients), and together they
-# took 334 s of its 352 s under ASan (measured 2026-12-23); `make test` runs them all in Release.
+# took 334 s of its 352 s under gcc's ASan (measured 2026-12-23); `make test` runs them all in Release.
 ASAN_SKIP := PeriodicStartsAtLowRotorSpeedSettleInFullSpace
 ASAN_SKIP := $(ASAN_SKIP)|JacobiIntegralIsConservedAtConstantRotorSpeed
 ASAN_SKIP := $(ASAN_SKIP)|CobylaOnTheWorstCaseAndIpoptOnTheEpigraphAgree

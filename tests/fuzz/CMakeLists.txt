@@ -1,7 +1,7 @@
 # libFuzzer harnesses, one per reader (docs/validation/fuzzing.md). Built only
 # with -DBLADESAIL_FUZZ=ON and clang; the whole tree is then compiled with
-# coverage instrumentation and ASan + UBSan (top-level CMakeLists.txt), and
-# only the libraries a harness links are built (`cmake --build --target fuzz_all`).
+# coverage instrumentation and ASan + UBSan (top-level CMakeLists.txt); the
+# same build runs the sanitizer tests (`make check-build`, Makefile).
 # Run them with tests/fuzz/run_all.sh (CI, ~1 min each) or `make fuzz` (longer).
 add_custom_target(fuzz_all)
 
