@@ -25,8 +25,5 @@ void add_shol_command(CLI::App& app, const Streams& io, Action& action);     // 
 void add_study_command(CLI::App& app, const Streams& io, Action& action);    // study_command.cpp
 void add_regress_command(CLI::App& app, const Streams& io, Action& action);  // regress_command.cpp
 void add_report_command(CLI::App& app, const Streams& io, Action& action);   // report_command.cpp
-/// A command not built yet: listed in --help, exit 1 with a note when run.
-void add_planned_command(CLI::App& app, const Streams& io, Action& action, const char* name,
-                         const char* help, const char* issue);
 
 }  // namespace bladesail::cli

@@ -45,16 +45,4 @@ void add_validate_command(CLI::App& app, const Streams& io, Action& action) {
   });
 }
 
-void add_planned_command(CLI::App& app, const Streams& io, Action& action, const char* name,
-                         const char* help, const char* issue) {
-  CLI::App* cmd = app.add_subcommand(name, std::string(help) + " [not built yet]");
-  cmd->allow_extras();
-  cmd->callback([&io, &action, name, issue] {
-    action = [&io, name, issue] {
-      io.err << "bladesail " << name << ": not built yet (see issue " << issue << ")\n";
-      return kExitFailed;
-    };
-  });
-}
-
 }  // namespace bladesail::cli
