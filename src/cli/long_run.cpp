@@ -83,15 +83,6 @@ std::string resume_command(const std::string& command, const std::string& file,
          " --resume";
 }
 
-void remove_stale_files(const std::vector<fs::path>& files) {
-  std::error_code ec;
-  for (const fs::path& f : files) {
-    if (!fs::remove(f, ec) && ec) {
-      throw OutputError("cannot remove the stale " + f.string() + ": " + ec.message());
-    }
-  }
-}
-
 void check_record(const fs::path& record, bool resume, const std::string& command,
                   const std::string& what, std::ostream& err) {
   std::error_code ec;

@@ -11,7 +11,6 @@
 #include <iosfwd>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace bladesail::cli {
 
@@ -55,10 +54,6 @@ std::string shell_word(const std::string& arg);
 /// "bladesail COMMAND FILE --out DIR --resume", each argument as shell_word().
 std::string resume_command(const std::string& command, const std::string& file,
                            const std::string& out);
-
-/// Removes `files` (those that exist), so that no result older than the run
-/// remains beside its new results; OutputError naming a file that cannot go.
-void remove_stale_files(const std::vector<std::filesystem::path>& files);
 
 /// Refuses to mix two runs: an existing `record` needs `resume`; a resume
 /// with nothing recorded notes it on `err` and starts afresh. `command`

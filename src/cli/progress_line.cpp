@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <ostream>
 #include <sstream>
 
@@ -24,8 +25,8 @@ ProgressLine::ProgressLine(std::ostream& err, std::string command, bool enabled)
 
 ProgressLine::~ProgressLine() { clear(); }
 
-bool ProgressLine::wanted(bool json) {
-  return !json && isatty(fileno(stdout)) != 0 && isatty(fileno(stderr)) != 0;
+bool ProgressLine::wanted(const std::ostream& err, bool json) {
+  return &err == &std::cerr && !json && isatty(fileno(stdout)) != 0 && isatty(fileno(stderr)) != 0;
 }
 
 double ProgressLine::elapsed_s() const {

@@ -16,14 +16,16 @@ namespace bladesail::cli {
 
 class ProgressLine {
  public:
-  /// `enabled`: usually ProgressLine::wanted(json).
+  /// `enabled`: usually ProgressLine::wanted(err, json).
   ProgressLine(std::ostream& err, std::string command, bool enabled);
   ~ProgressLine();
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
 
-  /// True if stdout and stderr are terminals and not `json`.
-  static bool wanted(bool json);
+  /// True if `err` is the process's stderr, stdout and stderr are terminals
+  /// and not `json` (a command writing to other streams, as the tests drive
+  /// it, draws nothing).
+  static bool wanted(const std::ostream& err, bool json);
   bool enabled() const { return enabled_; }
 
   /// Redraws the line with `text` (throttled; `force` draws now). `fraction`

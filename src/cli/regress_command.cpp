@@ -278,7 +278,7 @@ int run_regress(const Options& o, const Streams& io) {
   optim::StudyOptions options;
   options.threads = o.threads;
   options.cancel = handlers.token();
-  ProgressLine line(io.err, "regress", &io.err == &std::cerr && ProgressLine::wanted(o.json));
+  ProgressLine line(io.err, "regress", ProgressLine::wanted(io.err, o.json));
   const auto finished = std::make_shared<long>(0);
   std::size_t current = 0;  // index of the running regression
   std::string name;

@@ -11,6 +11,7 @@
 // test hook).
 #include <csignal>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -47,15 +48,94 @@ std::string time_text(double t_s) {
   return os.str();
 }
 
+struct Options {
+  std::string file, out;
+  bool json = false, plots = true;
+  int threads = 1;
+  double interrupt_at_s = 0.0;
+};
+
+/// The run's progress on `line`, the estimate per phase; the test hook
+/// raises SIGINT once a transient passes `interrupt_at_s` (> 0).
+std::function<void(const std::string&, double)> progress_hook(ProgressLine& line,
+                                                              double interrupt_at_s,
+                                                              double duration_s) {
+  return [&line, interrupt_at_s, duration_s, last_phase = std::string()](const std::string& phase,
+                                                                         double fraction) mutable {
+    if (phase != last_phase) line.begin_phase();
+    last_phase = phase;
+    line.update(phase, fraction >= 0.0 ? std::optional<double>(fraction) : std::nullopt);
+    if (interrupt_at_s > 0.0 && phase.ends_with("transient") &&
+        fraction * duration_s >= interrupt_at_s)
+      std::raise(SIGINT);
+  };
+}
+
+/// Writes metrics.json, the history and the plots of `r` into o.out (no
+/// history or plot of an earlier run stays beside them); the plots drawn.
+std::vector<report::Plot> write_results(const analysis::Result& r, const nlohmann::json& metrics,
+                                        const Options& o, std::ostream& err) {
+  const std::filesystem::path history = std::filesystem::path(o.out) / "history.csv";
+  // history.csv first: metrics.json, written last, says what the folder holds.
+  if (r.ok) r.history.write_csv(history);
+  write_file_atomic(std::filesystem::path(o.out) / "metrics.json", metrics.dump(2) + "\n");
+  // A failed run leaves no history: its rows are not results.
+  if (!r.ok) remove_stale_files({history});
+  if (r.ok && o.plots) return report::write_run_plots(o.out, o.out, "run", err);
+  report::remove_run_plots(o.out);
+  return {};
+}
+
+int run_case(const Options& o, const Streams& io) {
+  analysis::LoadedCase lc = analysis::load_case(o.file);
+  lc.solver.threads = o.threads;
+  prepare_output_dir(o.out, "--out");
+  for (const std::string& w : lc.warnings) io.err << "bladesail run: warning: " << w << "\n";
+  const InterruptHandlers handlers(
+      "\nbladesail run: interrupted: the run stops after its current step; interrupt "
+      "again to stop at once\n");
+  ProgressLine line(io.err, "run", ProgressLine::wanted(io.err, o.json));
+  lc.solver.cancel = handlers.token();
+  if (line.enabled() || o.interrupt_at_s > 0.0) {
+    lc.solver.progress = progress_hook(line, o.interrupt_at_s, lc.c.operation.duration_s);
+  }
+  const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
+  line.clear();
+  const int signal = handlers.signal();
+  const bool interrupted = signal != 0 && !r.ok;
+  nlohmann::json metrics = r.metrics_json();
+  if (interrupted) metrics["status"] = "interrupted";
+  metrics["case"] = lc.c.name;
+  metrics["rotor"] = lc.rotor.name;
+  metrics["tip_clearance_pct_R"] = lc.c.tip_clearance_pct_R;
+  metrics["warnings"] = lc.warnings;
+  metrics["provenance"] = analysis::provenance_json(lc.provenance);
+  const std::vector<report::Plot> plots = write_results(r, metrics, o, io.err);
+  if (o.json) {
+    io.out << metrics.dump(2) << "\n";
+  } else {
+    io.out << lc.c.name << "\n  "
+           << (interrupted ? "INTERRUPTED at t = " + time_text(r.failure_time_s) + " s: no results"
+                           : r.one_line())
+           << "\n  results: " << o.out << "/metrics.json"
+           << (r.ok ? ", " + o.out + "/history.csv" : "") << plots_text(plots, o.out) << "\n";
+  }
+  if (signal != 0) {
+    const int code = interrupted_exit_code(signal);
+    io.err << "bladesail run: exit " << code << ": "
+           << (r.ok ? "the run had finished; its results are kept"
+                    : "interrupted at t = " + time_text(r.failure_time_s) +
+                          " s; metrics.json says so and holds no results")
+           << "\n";
+    return code;
+  }
+  if (!r.ok) io.err << "bladesail run: " << r.failure << "\n";
+  return r.ok ? kExitOk : kExitFailed;
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app, const Streams& io, Action& action) {
-  struct Options {
-    std::string file, out;
-    bool json = false, plots = true;
-    int threads = 1;
-    double interrupt_at_s = 0.0;
-  };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "run", "One engagement/disengagement transient: DIR/metrics.json, DIR/history.csv");
@@ -70,77 +150,7 @@ void add_run_command(CLI::App& app, const Streams& io, Action& action) {
   cmd->add_option("--interrupt-at-s", o->interrupt_at_s,
                   "Test hook: raise SIGINT once the transient passes this time")
       ->group("");
-  cmd->callback([&io, &action, o] {
-    action = [&io, o] {
-      analysis::LoadedCase lc = analysis::load_case(o->file);
-      lc.solver.threads = o->threads;
-      prepare_output_dir(o->out, "--out");
-      for (const std::string& w : lc.warnings) io.err << "bladesail run: warning: " << w << "\n";
-      const InterruptHandlers handlers(
-          "\nbladesail run: interrupted: the run stops after its current step; interrupt "
-          "again to stop at once\n");
-      ProgressLine line(io.err, "run", &io.err == &std::cerr && ProgressLine::wanted(o->json));
-      lc.solver.cancel = handlers.token();
-      std::string last_phase;
-      if (line.enabled() || o->interrupt_at_s > 0.0) {
-        lc.solver.progress = [&, at = o->interrupt_at_s, duration = lc.c.operation.duration_s](
-                                 const std::string& phase, double fraction) {
-          if (phase != last_phase) line.begin_phase();  // the estimate is per phase
-          last_phase = phase;
-          line.update(phase, fraction >= 0.0 ? std::optional<double>(fraction) : std::nullopt);
-          if (at > 0.0 && phase.ends_with("transient") && fraction * duration >= at)
-            std::raise(SIGINT);
-        };
-      }
-      const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
-      line.clear();
-      const int signal = handlers.signal();
-      nlohmann::json metrics = r.metrics_json();
-      if (signal != 0 && !r.ok) metrics["status"] = "interrupted";
-      metrics["case"] = lc.c.name;
-      metrics["rotor"] = lc.rotor.name;
-      metrics["tip_clearance_pct_R"] = lc.c.tip_clearance_pct_R;
-      metrics["warnings"] = lc.warnings;
-      metrics["provenance"] = analysis::provenance_json(lc.provenance);
-      const std::filesystem::path history = std::filesystem::path(o->out) / "history.csv";
-      // history.csv first: metrics.json, written last, says what the folder holds.
-      if (r.ok) r.history.write_csv(history);
-      write_file_atomic(std::filesystem::path(o->out) / "metrics.json", metrics.dump(2) + "\n");
-      // A failed run leaves no history: its rows are not results.
-      std::error_code ec;
-      if (!r.ok && !std::filesystem::remove(history, ec) && ec) {
-        throw OutputError("cannot remove the stale " + history.string() + ": " + ec.message());
-      }
-      // No plot of an earlier run stays beside these results.
-      std::vector<report::Plot> plots;
-      if (r.ok && o->plots) {
-        plots = report::write_run_plots(o->out, o->out, "run", io.err);
-      } else {
-        report::remove_run_plots(o->out);
-      }
-      if (o->json) {
-        io.out << metrics.dump(2) << "\n";
-      } else {
-        io.out << lc.c.name << "\n  "
-               << (signal != 0 && !r.ok
-                       ? "INTERRUPTED at t = " + time_text(r.failure_time_s) + " s: no results"
-                       : r.one_line())
-               << "\n  results: " << o->out << "/metrics.json"
-               << (r.ok ? ", " + o->out + "/history.csv" : "") << plots_text(plots, o->out) << "\n";
-      }
-      if (signal != 0) {
-        const int code = interrupted_exit_code(signal);
-        io.err << "bladesail run: exit " << code << ": "
-               << (r.ok ? "the run had finished; its results are kept"
-                        : "interrupted at t = " + time_text(r.failure_time_s) +
-                              " s; metrics.json says so and holds no results")
-               << "\n";
-        return code;
-      }
-      if (!r.ok) io.err << "bladesail run: " << r.failure << "\n";
-      return r.ok ? kExitOk : kExitFailed;
-    };
-  });
+  cmd->callback([&io, &action, o] { action = [&io, o] { return run_case(*o, io); }; });
 }
 
 }  // namespace bladesail::cli

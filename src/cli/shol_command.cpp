@@ -22,7 +22,6 @@
 #include <csignal>
 #include <filesystem>
 #include <iomanip>
-#include <iostream>
 #include <limits>
 #include <ostream>
 #include <sstream>
@@ -133,7 +132,7 @@ struct Sweep {
 
 Sweep run_sweep(analysis::SholProblem& p, optim::EvaluationRecorder& record, const fs::path& out,
                 const std::string& resume, long interrupt_after, bool json, std::ostream& err) {
-  ProgressLine line(err, "shol", &err == &std::cerr && ProgressLine::wanted(json));
+  ProgressLine line(err, "shol", ProgressLine::wanted(err, json));
   long finished = 0;     // progress() is serialized by run_shol
   std::string envelope;  // what the passes so far found
   const analysis::ProgressCallback progress = [&line, &finished, &envelope, interrupt_after](

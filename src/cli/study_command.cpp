@@ -30,7 +30,6 @@
 #include <csignal>
 #include <filesystem>
 #include <iomanip>
-#include <iostream>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -197,7 +196,7 @@ int run_study(const Options& o, const Streams& io) {
   options.threads = o.threads;
   options.record = record;
   options.cancel = handlers.token();
-  ProgressLine line(io.err, "study", &io.err == &std::cerr && ProgressLine::wanted(o.json));
+  ProgressLine line(io.err, "study", ProgressLine::wanted(io.err, o.json));
   const auto finished = std::make_shared<long>(0);
   if (line.enabled() || o.interrupt_after > 0)
     options.progress = progress_line(line, o.interrupt_after, finished);

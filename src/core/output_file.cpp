@@ -109,4 +109,13 @@ void AtomicFile::commit() {
   write_file_atomic(target_, std::move(buffer_).str());
 }
 
+void remove_stale_files(const std::vector<fs::path>& files) {
+  std::error_code ec;
+  for (const fs::path& f : files) {
+    if (!fs::remove(f, ec) && ec) {
+      throw OutputError("cannot remove the stale " + f.string() + ": " + ec.message());
+    }
+  }
+}
+
 }  // namespace bladesail

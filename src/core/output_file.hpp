@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace bladesail {
 
@@ -27,6 +28,10 @@ void prepare_output_dir(const std::filesystem::path& dir, const std::string& opt
 
 /// Replaces `target` by `bytes` atomically (see above); throws OutputError.
 void write_file_atomic(const std::filesystem::path& target, std::string_view bytes);
+
+/// Removes `files` (those that exist), so that no result older than the run
+/// remains beside its new results; OutputError naming a file that cannot go.
+void remove_stale_files(const std::vector<std::filesystem::path>& files);
 
 /// A file written through an ostream and made visible by commit(): nothing
 /// reaches the disk before commit(), so an AtomicFile abandoned by an

@@ -139,8 +139,6 @@ std::string blade_col(const Run& r, const std::string& name, int blade) {
   return col(r, name + "_" + std::to_string(blade + 1));
 }
 
-std::string number(double x) { return shortest_number(x); }
-
 // ------------------------------------------------------------------ scripts
 
 /// The script's head up to its first plot: SVG output `stem`.svg of w × h
@@ -179,9 +177,9 @@ std::string using_xy(const std::string& x, const std::string& y) {
 void blade_lines(std::ostream& g, const Run& r, const std::string& x, const std::string& name,
                  double scale = 1.0) {
   for (int b = 0; b < r.blades; ++b) {
-    const std::string y = scale == 1.0
-                              ? blade_col(r, name, b)
-                              : "(column(" + blade_col(r, name, b) + ") * " + number(scale) + ")";
+    const std::string y =
+        scale == 1.0 ? blade_col(r, name, b)
+                     : "(column(" + blade_col(r, name, b) + ") * " + shortest_number(scale) + ")";
     g << (b == 0 ? "" : ", \\\n     ") << using_xy(x, y) << " with lines lw 1.5 lc rgb '"
       << color(b) << "' title " << gnuplot_quote("blade " + std::to_string(b + 1));
   }
@@ -199,7 +197,7 @@ std::string tip_script(const Run& r, const std::string& stem, bool vs_speed) {
                               : "blade tip deflection against time")
     << "\n";
   if (r.clearance_pct_R > 0.0) {
-    g << "clearance = " << number(r.clearance_pct_R)
+    g << "clearance = " << shortest_number(r.clearance_pct_R)
       << "  # tip clearance (%R downward): the line at -clearance\n";
   }
   g << "plot ";
@@ -278,8 +276,9 @@ void write_stop_extract(const Run& r, const fs::path& file, const std::vector<St
   s << "\n";
   const std::vector<double>& t = r.history.column("time_s");
   for (std::size_t i = 0; i < t.size(); ++i) {
-    s << number(t[i]);
-    for (const StopLine& l : lines) s << "," << (l.engaged[i] ? number(l.angle_deg) : "NaN");
+    s << shortest_number(t[i]);
+    for (const StopLine& l : lines)
+      s << "," << (l.engaged[i] ? shortest_number(l.angle_deg) : "NaN");
     s << "\n";
   }
   f.commit();
@@ -322,9 +321,9 @@ std::size_t shade_contacts(std::ostream& g, const Run& r, const std::string& nam
         ++left;
         continue;
       }
-      g << "set object " << ++drawn << " rect from first " << number(iv.t0) << ", graph 0 to first "
-        << number(iv.t1) << ", graph 1 behind fc rgb '" << color(b)
-        << "' fs transparent solid 0.15 noborder\n";
+      g << "set object " << ++drawn << " rect from first " << shortest_number(iv.t0)
+        << ", graph 0 to first " << shortest_number(iv.t1) << ", graph 1 behind fc rgb '"
+        << color(b) << "' fs transparent solid 0.15 noborder\n";
     }
   }
   return left;
@@ -494,9 +493,10 @@ struct Pending {
 };
 
 std::vector<Pending> plans(const Run& r, const fs::path& out_dir) {
-  const std::string clearance = r.clearance_pct_R > 0.0 ? "; dashed: the tip clearance (-" +
-                                                              number(r.clearance_pct_R) + " %R)"
-                                                        : "";
+  const std::string clearance =
+      r.clearance_pct_R > 0.0
+          ? "; dashed: the tip clearance (-" + shortest_number(r.clearance_pct_R) + " %R)"
+          : "";
   std::vector<Pending> p{
       {"tip_vs_time", "Tip deflection of each blade against time (%R, positive up)" + clearance,
        [&r] { return tip_script(r, "tip_vs_time", false); }},
@@ -525,15 +525,6 @@ std::vector<Pending> plans(const Run& r, const fs::path& out_dir) {
   return p;
 }
 
-void remove_files(const std::vector<fs::path>& files) {
-  std::error_code ec;
-  for (const fs::path& f : files) {
-    if (!fs::remove(f, ec) && ec) {
-      throw OutputError("cannot remove the stale " + f.string() + ": " + ec.message());
-    }
-  }
-}
-
 /// gnuplot is on PATH: one note instead of one per plot when not (a gnuplot
 /// that fails is noted per plot by draw_plot).
 bool gnuplot_found(const fs::path& dir) {
@@ -549,7 +540,7 @@ void remove_run_plots(const fs::path& dir) {
     for (const char* tail : {".gp", ".svg", "_gnuplot.log"})
       files.push_back(dir / (stem + std::string(tail)));
   }
-  remove_files(files);
+  remove_stale_files(files);
 }
 
 std::vector<Plot> write_run_plots(const fs::path& run_dir, const fs::path& out_dir,

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 
+#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -60,9 +61,10 @@ TEST(ProgressLine, SilentWhenDisabled) {
     line.clear();
   }
   EXPECT_TRUE(err.str().empty());
-  EXPECT_FALSE(ProgressLine::wanted(true));  // --json: never
+  EXPECT_FALSE(ProgressLine::wanted(std::cerr, true));  // --json: never
+  EXPECT_FALSE(ProgressLine::wanted(err, false));       // not the process's stderr
   if (isatty(fileno(stdout)) == 0) {
-    EXPECT_FALSE(ProgressLine::wanted(false));
+    EXPECT_FALSE(ProgressLine::wanted(std::cerr, false));
   }
 }
 
