@@ -219,12 +219,17 @@ TEST_F(DocumentTest, AFailedRunShowsItsStatusAndReasonAndNoNumbers) {
   EXPECT_TRUE(table_rows(html, "metrics").empty());
 }
 
-TEST_F(DocumentTest, WithoutGnuplotTheReportIsWrittenWithANoteWhereEachPlotWouldBe) {
-  make_study(dir_ / "in", "s");
-  write_text(dir_ / "in" / "cases.csv", "case,name,weight,baseline,best\nc1,s,1,21.3,18.2\n");
-  write_text(dir_ / "in" / "cases.gp",
+/// A study folder named "s" whose cases.gp draws cases.csv (one case).
+void make_study_with_cases_plot(const fs::path& dir) {
+  make_study(dir, "s");
+  write_text(dir / "cases.csv", "case,name,weight,baseline,best\nc1,s,1,21.3,18.2\n");
+  write_text(dir / "cases.gp",
              "set datafile separator ','\nset terminal svg\nset output 'cases.svg'\n"
              "plot 'cases.csv' skip 1 using 0:4 with points\n");
+}
+
+TEST_F(DocumentTest, WithoutGnuplotTheReportIsWrittenWithANoteWhereEachPlotWouldBe) {
+  make_study_with_cases_plot(dir_ / "in");
   ReportOutcome r;
   std::string html;
   {
@@ -263,11 +268,7 @@ TEST_F(DocumentTest, AScriptIsCopiedWithTheDataItNamesInsideItsFolderOnly) {
 
 TEST_F(DocumentTest, WithGnuplotAFolderPlotIsRedrawnBesideTheReportAndInlined) {
   if (!gnuplot_on_path()) GTEST_SKIP() << "gnuplot is not installed";
-  make_study(dir_ / "in", "s");
-  write_text(dir_ / "in" / "cases.csv", "case,name,weight,baseline,best\nc1,s,1,21.3,18.2\n");
-  write_text(dir_ / "in" / "cases.gp",
-             "set datafile separator ','\nset terminal svg\nset output 'cases.svg'\n"
-             "plot 'cases.csv' skip 1 using 0:4 with points\n");
+  make_study_with_cases_plot(dir_ / "in");
   ReportOutcome r;
   const std::string html = report(dir_ / "in", &r);
   EXPECT_EQ(r.not_drawn, 0) << err_;

@@ -4,6 +4,7 @@
 // contact exactly when it penetrates an engaged stop (clearance < 0).
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -58,25 +59,36 @@ int compare(const analysis::History& h, const std::string& contact, const std::s
   return compared;
 }
 
-TEST(StopContact, TheH46EngagementIsOnAStopExactlyWhereItsHingePenetratesIt) {
-  // The bundled H-46 engagement to 14 s (past the flap stops' retraction at
-  // 50 %NR, about 11.6 s along the profile). H-46 stops (data/rotors/h46.json):
-  // droop −1°, flap +3° (retract above 50 %NR), lag −12°, lead +5° (fixed).
+/// The bundled H-46 engagement to 14 s (past the flap stops' retraction at
+/// 50 %NR, about 11.6 s along the profile) in `space`.
+analysis::History h46_engagement(analysis::SolutionSpace space) {
   analysis::LoadedCase lc =
       analysis::load_case(testing::kRoot / "studies/examples/h46_engage_linear.json");
   lc.c.operation.duration_s = 14.0;
+  lc.solver.space = space;
   const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
-  ASSERT_TRUE(r.ok) << r.failure;
-  const analysis::History& h = r.history;
+  EXPECT_TRUE(r.ok) << r.failure;
+  return r.history;
+}
+
+/// Whether the flap stops are engaged at row i of an H-46 run-up: while
+/// Ω ≤ 50 %NR. The solver updates the engagement at each step's start, so
+/// rows within 0.5 %NR of the retraction speed are left out (nullopt).
+std::function<std::optional<bool>(std::size_t)> flap_stops_engaged(const analysis::History& h) {
   const std::size_t speed = column(h, "rotor_speed_pct");
-  // On a run-up the flap stops are engaged while Ω ≤ 50 %NR; the solver
-  // updates the engagement at each step's start, so rows within 0.5 %NR of
-  // the retraction speed are left out.
-  const auto flap_engaged = [&](std::size_t i) -> std::optional<bool> {
+  return [&h, speed](std::size_t i) -> std::optional<bool> {
     const double s = h.rows[i][speed];
     if (std::abs(s - 50.0) < 0.5) return std::nullopt;
     return s < 50.0;
   };
+}
+
+TEST(StopContact, TheH46EngagementIsOnAStopExactlyWhereItsHingePenetratesIt) {
+  // H-46 stops (data/rotors/h46.json):
+  // droop −1°, flap +3° (retract above 50 %NR), lag −12°, lead +5° (fixed).
+  const analysis::History h = h46_engagement(analysis::SolutionSpace::kModal);
+  ASSERT_FALSE(h.rows.empty());
+  const auto flap_engaged = flap_stops_engaged(h);
   const auto always = [](std::size_t) -> std::optional<bool> { return true; };
   int droop_rows = 0, lifted_rows = 0;
   for (int b = 1; b <= 3; ++b) {
@@ -112,19 +124,9 @@ TEST(StopContact, InModalSwappingAClampedBladeIsInContact) {
   // The same engagement with mode swapping: a blade on its droop or flap stop
   // is clamped at the stop angle (clearance 0, no penetration), which counts
   // as contact; every row is compared but those at the retraction speed.
-  analysis::LoadedCase lc =
-      analysis::load_case(testing::kRoot / "studies/examples/h46_engage_linear.json");
-  lc.c.operation.duration_s = 14.0;
-  lc.solver.space = analysis::SolutionSpace::kModalSwapping;
-  const analysis::Result r = analysis::simulate(lc.rotor, lc.c, lc.solver);
-  ASSERT_TRUE(r.ok) << r.failure;
-  const analysis::History& h = r.history;
-  const std::size_t speed = column(h, "rotor_speed_pct");
-  const auto engaged = [&](std::size_t i) -> std::optional<bool> {
-    const double s = h.rows[i][speed];
-    if (std::abs(s - 50.0) < 0.5) return std::nullopt;
-    return s < 50.0;
-  };
+  const analysis::History h = h46_engagement(analysis::SolutionSpace::kModalSwapping);
+  ASSERT_FALSE(h.rows.empty());
+  const auto engaged = flap_stops_engaged(h);
   int clamped = 0;
   for (int b = 1; b <= 3; ++b) {
     const std::string k = std::to_string(b);
